@@ -1,0 +1,9 @@
+# apps: thin mains that wire modules together. Only here do drivers and the recorder meet.
+configure_file(livgm/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm/version.hpp)
+add_executable(livgm
+    livgm/main.cpp
+    livgm/log_info_command.cpp
+    livgm/record_command.cpp
+)
+target_include_directories(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+// The livgm subcommands. Each registers its options on the CLI and returns the exit code:
+// 0 success, 1 runtime failure, 2 bad usage or bad input (DESIGN.md §7).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace livgm::apps {
+
+using Command = std::function<int()>;
+
+Command addRecordCommand(CLI::App& app);
+Command addLogInfoCommand(CLI::App& log);
+
+}  // namespace livgm::apps

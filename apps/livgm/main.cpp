@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// livgm: the one binary of the rig stack, with a subcommand per job.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "livgm/version.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"livgm " LIVGM_VERSION
+                 " - host software of the LIV-GaussMap handheld LiDAR-inertial-visual rig"};
+    app.set_version_flag("--version", LIVGM_VERSION);
+    app.require_subcommand(1);
+
+    std::map<CLI::App*, livgm::apps::Command> commands;
+    auto* record = app.add_subcommand("record", "Record a session of a rig into MCAP logs");
+    commands[record] = livgm::apps::addRecordCommand(*record);
+    auto* log = app.add_subcommand("log", "Inspect recorded logs");
+    log->require_subcommand(1);
+    auto* info = log->add_subcommand("info", "Summarise an MCAP log: topics, rates, gaps, health");
+    commands[info] = livgm::apps::addLogInfoCommand(*info);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Help and version exit 0; anything else is bad usage, exit 2 (CLI11 says why).
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+    spdlog::set_pattern("%H:%M:%S.%e %^%l%$ %v");
+    for (const auto& [sub, run] : commands) {
+        if (sub->parsed()) return run();
+    }
+    return 2;
+}

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Bus: drivers publish messages, consumers (recorder, live mapping) subscribe with their own
+// bounded queue, so one slow consumer never holds up a driver or another consumer.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "livgm/core/bounded_queue.hpp"
+#include "livgm/core/messages.hpp"
+
+namespace livgm::core {
+
+using MessageQueue = BoundedQueue<Message>;
+
+struct SubscriberCounters {
+    std::string name;
+    uint64_t delivered = 0;
+    uint64_t dropped = 0;
+};
+
+// Thread-safe. Subscribing while drivers publish is allowed; a subscriber sees the messages
+// published after it subscribed.
+class Bus {
+public:
+    // `name` identifies the consumer in drop reports ("recorder", "lio").
+    std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity);
+
+    // Hands the message to every subscriber's queue; full queues count a drop.
+    void publish(const Message& message);
+
+    // Closes every subscriber queue so consumers drain and finish.
+    void close();
+
+    uint64_t published() const;
+    std::vector<SubscriberCounters> subscriberCounters() const;
+
+private:
+    struct Subscriber {
+        std::string name;
+        std::shared_ptr<MessageQueue> queue;
+    };
+    mutable std::mutex mutex_;
+    std::vector<Subscriber> subscribers_;
+    uint64_t published_ = 0;
+};
+
+}  // namespace livgm::core

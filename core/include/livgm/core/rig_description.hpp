@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// RigDescription: what a rig file under hw/rigs/ says about the devices, their topics,
+// intrinsics and extrinsics, and (for simulated rigs) the world they see.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "livgm/core/stamp.hpp"
+#include "livgm/core/status.hpp"
+
+namespace livgm::core {
+
+// Where a sensor sits on the rig: body ← sensor, translation in metres, rotation as
+// roll/pitch/yaw in degrees (applied yaw, then pitch, then roll: R = Rz·Ry·Rx).
+struct Extrinsic {
+    std::array<double, 3> translation{};
+    std::array<double, 3> rotationRpyDeg{};
+};
+
+struct LidarDescription {
+    std::string name;
+    std::string driver;  // "sim"
+    std::string topicPrefix = "/livox";
+    std::string frameId = "livox_frame";
+    double pointsPerSecond = 240000;
+    Duration scanPeriod = std::chrono::milliseconds(100);
+    double rangeNoiseM = 0.02;
+    double maxRangeM = 190;
+    Extrinsic extrinsic;
+};
+
+struct ImuDescription {
+    std::string name;
+    std::string driver;
+    std::string topic = "/livox/imu";
+    std::string frameId = "livox_imu";
+    double rateHz = 200;
+    double gyroNoise = 0;   // rad/s/√Hz, white noise density
+    double accelNoise = 0;  // m/s²/√Hz
+    Extrinsic extrinsic;
+};
+
+struct CameraDescription {
+    std::string name;
+    std::string driver;
+    std::string topicPrefix = "/camera";
+    std::string frameId = "camera";
+    uint32_t width = 640;
+    uint32_t height = 512;
+    double rateHz = 10;
+    std::string encoding = "bayer_rggb8";
+    std::array<double, 4> intrinsics{};  // fx fy cx cy, pixels
+    std::vector<double> distortion;      // plumb_bob: k1 k2 p1 p2 k3
+    double exposureUs = 5000;
+    Extrinsic extrinsic;
+};
+
+// The analytic world of simulated rigs: a scene and the path the rig walks through it.
+struct WorldDescription {
+    std::string scene = "box_room";
+    std::string trajectory = "circle_walk";
+    double speedMps = 1.0;
+    uint64_t seed = 1;
+};
+
+struct RigDescription {
+    std::string name;
+    std::string sourceFile;
+    std::vector<LidarDescription> lidars;
+    std::vector<ImuDescription> imus;
+    std::vector<CameraDescription> cameras;
+    bool hasWorld = false;
+    WorldDescription world;
+};
+
+// Reads and validates a rig file. The error says which file, line and key, and what is
+// accepted there.
+Result<RigDescription> loadRigDescription(const std::string& path);
+Result<RigDescription> parseRigDescription(const std::string& yamlText, const std::string& name);
+
+}  // namespace livgm::core

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/core/bus.hpp"
+
+namespace livgm::core {
+
+std::shared_ptr<MessageQueue> Bus::subscribe(std::string name, size_t capacity) {
+    auto queue = std::make_shared<MessageQueue>(capacity);
+    std::lock_guard lock(mutex_);
+    subscribers_.push_back({std::move(name), queue});
+    return queue;
+}
+
+void Bus::publish(const Message& message) {
+    // The lock only guards the subscriber list; tryPush never waits on a consumer.
+    std::lock_guard lock(mutex_);
+    ++published_;
+    for (auto& subscriber : subscribers_) subscriber.queue->tryPush(message);
+}
+
+void Bus::close() {
+    std::lock_guard lock(mutex_);
+    for (auto& subscriber : subscribers_) subscriber.queue->close();
+}
+
+uint64_t Bus::published() const {
+    std::lock_guard lock(mutex_);
+    return published_;
+}
+
+std::vector<SubscriberCounters> Bus::subscriberCounters() const {
+    std::lock_guard lock(mutex_);
+    std::vector<SubscriberCounters> counters;
+    for (const auto& s : subscribers_) {
+        counters.push_back({s.name, s.queue->pushed(), s.queue->dropped()});
+    }
+    return counters;
+}
+
+}  // namespace livgm::core

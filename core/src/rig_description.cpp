@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/core/rig_description.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+
+#include "livgm/core/config_map.hpp"
+
+namespace livgm::core {
+namespace {
+
+const std::vector<std::string> kDrivers = {"sim"};
+
+Extrinsic readExtrinsic(ConfigMap& parent) {
+    Extrinsic extrinsic;
+    auto map = parent.optionalMap("extrinsic");
+    if (!map) return extrinsic;
+    const auto t = map->requiredNumbers("translation", 3, -100, 100);
+    const auto r = map->requiredNumbers("rotation_rpy_deg", 3, -360, 360);
+    for (int i = 0; i < 3; ++i) extrinsic.translation[i] = t[i], extrinsic.rotationRpyDeg[i] = r[i];
+    map->finish();
+    return extrinsic;
+}
+
+Duration millisecondsKey(ConfigMap& map, const std::string& key, double min, double max,
+                         double fallback) {
+    const double ms = map.optionalNumber(key, min, max, fallback);
+    return Duration(static_cast<int64_t>(std::llround(ms * 1e6)));
+}
+
+LidarDescription readLidar(ConfigMap map) {
+    LidarDescription lidar;
+    lidar.name = map.requiredString("name");
+    lidar.driver = map.requiredChoice("driver", kDrivers);
+    lidar.topicPrefix = map.optionalString("topic_prefix", lidar.topicPrefix);
+    lidar.frameId = map.optionalString("frame_id", lidar.frameId);
+    lidar.pointsPerSecond = map.optionalNumber("points_per_second", 1000, 2e6, lidar.pointsPerSecond);
+    lidar.scanPeriod = millisecondsKey(map, "scan_period_ms", 10, 1000, 100);
+    lidar.rangeNoiseM = map.optionalNumber("range_noise_m", 0, 1, lidar.rangeNoiseM);
+    lidar.maxRangeM = map.optionalNumber("max_range_m", 1, 1000, lidar.maxRangeM);
+    lidar.extrinsic = readExtrinsic(map);
+    map.finish();
+    return lidar;
+}
+
+ImuDescription readImu(ConfigMap map) {
+    ImuDescription imu;
+    imu.name = map.requiredString("name");
+    imu.driver = map.requiredChoice("driver", kDrivers);
+    imu.topic = map.optionalString("topic", imu.topic);
+    imu.frameId = map.optionalString("frame_id", imu.frameId);
+    imu.rateHz = map.optionalNumber("rate_hz", 1, 4000, imu.rateHz);
+    imu.gyroNoise = map.optionalNumber("gyro_noise_density", 0, 1, imu.gyroNoise);
+    imu.accelNoise = map.optionalNumber("accel_noise_density", 0, 10, imu.accelNoise);
+    imu.extrinsic = readExtrinsic(map);
+    map.finish();
+    return imu;
+}
+
+CameraDescription readCamera(ConfigMap map) {
+    CameraDescription camera;
+    camera.name = map.requiredString("name");
+    camera.driver = map.requiredChoice("driver", kDrivers);
+    camera.topicPrefix = map.optionalString("topic_prefix", camera.topicPrefix);
+    camera.frameId = map.optionalString("frame_id", camera.frameId);
+    camera.width = static_cast<uint32_t>(map.requiredInteger("width", 16, 8192));
+    camera.height = static_cast<uint32_t>(map.requiredInteger("height", 16, 8192));
+    camera.rateHz = map.optionalNumber("rate_hz", 0.1, 500, camera.rateHz);
+    camera.encoding = map.optionalChoice("encoding", {"bayer_rggb8", "mono8", "rgb8"},
+                                         camera.encoding);
+    const auto k = map.requiredNumbers("intrinsics", 4, 0, 1e5);
+    for (int i = 0; i < 4; ++i) camera.intrinsics[i] = k[i];
+    if (k[0] <= 0 || k[1] <= 0) map.fail("intrinsics", "fx and fy must be positive");
+    camera.distortion = map.optionalNumbers("distortion", 5, -10, 10, {0, 0, 0, 0, 0});
+    camera.exposureUs = map.optionalNumber("exposure_us", 1, 1e6, camera.exposureUs);
+    camera.extrinsic = readExtrinsic(map);
+    map.finish();
+    return camera;
+}
+
+WorldDescription readWorld(ConfigMap map) {
+    WorldDescription world;
+    world.scene = map.optionalChoice("scene", {"box_room"}, world.scene);
+    world.trajectory = map.optionalChoice("trajectory", {"circle_walk", "still"}, world.trajectory);
+    world.speedMps = map.optionalNumber("speed_mps", 0, 3, world.speedMps);
+    world.seed = static_cast<uint64_t>(map.optionalInteger("seed", 0, INT64_MAX, 1));
+    map.finish();
+    return world;
+}
+
+RigDescription readRig(ConfigMap root, const std::string& file) {
+    RigDescription rig;
+    rig.sourceFile = file;
+    rig.name = root.requiredString("rig");
+    for (char c : rig.name) {
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') {
+            root.fail("rig", "use letters, digits, '-' and '_' only: it names session folders");
+        }
+    }
+    root.optionalString("description", "");
+    for (auto& m : root.optionalMapList("lidars")) rig.lidars.push_back(readLidar(std::move(m)));
+    for (auto& m : root.optionalMapList("imus")) rig.imus.push_back(readImu(std::move(m)));
+    for (auto& m : root.optionalMapList("cameras")) rig.cameras.push_back(readCamera(std::move(m)));
+    if (auto world = root.optionalMap("world")) {
+        rig.hasWorld = true;
+        rig.world = readWorld(std::move(*world));
+    }
+    root.finish();
+    if (rig.lidars.empty() && rig.imus.empty() && rig.cameras.empty()) {
+        root.fail("", "the rig has no devices; add entries under lidars:, imus: or cameras:");
+    }
+    const bool simulated = [&] {
+        for (const auto& l : rig.lidars) if (l.driver == "sim") return true;
+        for (const auto& i : rig.imus) if (i.driver == "sim") return true;
+        for (const auto& c : rig.cameras) if (c.driver == "sim") return true;
+        return false;
+    }();
+    if (simulated && !rig.hasWorld) {
+        root.fail("", "simulated devices need a 'world:' section (scene and trajectory)");
+    }
+    return rig;
+}
+
+// Config parsing is the one place exceptions are used; they stop here (DESIGN.md §8).
+template <typename LoadRoot>
+Result<RigDescription> readGuarded(const std::string& name, LoadRoot loadRoot) {
+    try {
+        return readRig(loadRoot(), name);
+    } catch (const ConfigError& e) {
+        return Status(StatusCode::InvalidInput, e.what());
+    } catch (const YAML::Exception& e) {
+        return Status(StatusCode::InvalidInput, name + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+Result<RigDescription> parseRigDescription(const std::string& yamlText, const std::string& name) {
+    return readGuarded(name, [&] { return ConfigMap::loadString(yamlText, name); });
+}
+
+Result<RigDescription> loadRigDescription(const std::string& path) {
+    return readGuarded(path, [&] { return ConfigMap::loadFile(path); });
+}
+
+}  // namespace livgm::core

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// PeriodicDevice: the state machine and thread of a device that produces one sample per period
+// on a fixed time grid. The simulated twins use it; a real driver owns its own I/O loop.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "livgm/core/stamp.hpp"
+#include "livgm/drivers/device.hpp"
+
+namespace livgm::drivers {
+
+class PeriodicDevice : public Device {
+public:
+    PeriodicDevice(std::string name, core::Duration period, core::Stamp gridOrigin);
+    ~PeriodicDevice() override;
+
+    const std::string& name() const override { return name_; }
+    core::Status configure(core::Bus& bus) override;
+    core::Status start() override;
+    core::Status stop() override;
+    DeviceState state() const override { return state_.load(); }
+
+protected:
+    // Called on the device thread once per grid point, in real time. `stamp` is the sample's
+    // measurement time on the rig clock; publish through bus().
+    virtual void produce(core::Stamp stamp) = 0;
+    core::Bus& bus() { return *bus_; }
+
+private:
+    void run();
+
+    const std::string name_;
+    const core::Duration period_;
+    const core::Stamp gridOrigin_;
+    core::Bus* bus_ = nullptr;
+    std::atomic<DeviceState> state_{DeviceState::Unconfigured};
+    std::thread thread_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    bool stopRequested_ = false;
+};
+
+}  // namespace livgm::drivers

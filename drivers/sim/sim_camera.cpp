@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+#include "sim_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace livgm::drivers::sim {
+namespace {
+
+// Inverts plumb-bob distortion by fixed-point iteration: distorted normalised coordinates in,
+// undistorted out. Ten rounds converge far below a pixel for the coefficients of real lenses.
+Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<double>& d) {
+    const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4];
+    Eigen::Vector2d p = distorted;
+    for (int i = 0; i < 10; ++i) {
+        const double x = p.x(), y = p.y(), r2 = x * x + y * y;
+        const double radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
+        const Eigen::Vector2d tangential(2 * p1 * x * y + p2 * (r2 + 2 * x * x),
+                                         p1 * (r2 + 2 * y * y) + 2 * p2 * x * y);
+        p = (distorted - tangential) / radial;
+    }
+    return p;
+}
+
+}  // namespace
+
+SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const AnalyticWorld> world)
+    : PeriodicDevice(description.name,
+                     core::Duration(static_cast<int64_t>(std::llround(1e9 / description.rateHz))),
+                     world->origin()),
+      description_(description),
+      world_(std::move(world)),
+      bodyFromCamera_(toIsometry(description.extrinsic)) {
+    const auto [fx, fy, cx, cy] = description_.intrinsics;
+    rays_.reserve(static_cast<size_t>(description_.width) * description_.height);
+    for (uint32_t v = 0; v < description_.height; ++v) {
+        for (uint32_t u = 0; u < description_.width; ++u) {
+            const Eigen::Vector2d n = undistort({(u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy}, description_.distortion);
+            // Optical frame (z forward, x right, y down) to the camera body frame (x forward,
+            // y left, z up), so a zero extrinsic looks where the rig walks.
+            rays_.push_back(Eigen::Vector3d(1, -n.x(), -n.y()).normalized());
+        }
+    }
+}
+
+core::CameraInfo SimCamera::cameraInfo() const {
+    core::CameraInfo info;
+    info.header.frameId = description_.frameId;
+    info.width = description_.width;
+    info.height = description_.height;
+    info.distortionModel = "plumb_bob";
+    info.d = description_.distortion;
+    const auto [fx, fy, cx, cy] = description_.intrinsics;
+    info.k = {fx, 0, cx, 0, fy, cy, 0, 0, 1};
+    info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.p = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
+    return info;
+}
+
+void SimCamera::produce(core::Stamp stamp) {
+    // The exposure is centred on the stamp; v1 renders the pose at mid-exposure (no blur).
+    const RigPose pose = world_->poseAt(stamp);
+    const Eigen::Matrix3d rotation = pose.orientation * bodyFromCamera_.linear();
+    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromCamera_.translation();
+    const uint32_t w = description_.width, h = description_.height;
+    const bool bayer = description_.encoding == "bayer_rggb8";
+    const bool mono = description_.encoding == "mono8";
+    const uint32_t channels = (bayer || mono) ? 1 : 3;
+
+    auto image = std::make_shared<core::Image>();
+    image->header.stamp = stamp;
+    image->header.frameId = description_.frameId;
+    image->width = w;
+    image->height = h;
+    image->encoding = description_.encoding;
+    image->step = w * channels;
+    image->data.resize(static_cast<size_t>(image->step) * h);
+    const auto toByte = [](double v) { return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0)); };
+    for (uint32_t v = 0; v < h; ++v) {
+        for (uint32_t u = 0; u < w; ++u) {
+            const auto hit = world_->raycast(from, rotation * rays_[v * w + u], 1e3);
+            const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d::Zero();
+            uint8_t* out = &image->data[static_cast<size_t>(v) * image->step + u * channels];
+            if (bayer) {
+                // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
+                const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
+                out[0] = toByte(rgb[channel]);
+            } else if (mono) {
+                out[0] = toByte(rgb.mean());
+            } else {
+                out[0] = toByte(rgb.x()), out[1] = toByte(rgb.y()), out[2] = toByte(rgb.z());
+            }
+        }
+    }
+    image->header.receiveTime = core::rigNow();
+
+    auto info = std::make_shared<core::CameraInfo>(cameraInfo());
+    info->header = image->header;
+    ++frames_;
+    bus().publish({description_.topicPrefix + "/image_raw", std::move(image)});
+    bus().publish({description_.topicPrefix + "/camera_info", std::move(info)});
+}
+
+}  // namespace livgm::drivers::sim

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// SimCamera: renders the analytic world through the rig file's pinhole + plumb-bob camera and
+// delivers it as the Hikrobot does (bayer_rggb8 by default), with its CameraInfo.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "analytic_world.hpp"
+#include "livgm/drivers/periodic_device.hpp"
+
+namespace livgm::drivers::sim {
+
+class SimCamera final : public PeriodicDevice {
+public:
+    SimCamera(const core::CameraDescription& description, std::shared_ptr<const AnalyticWorld> world);
+    std::map<std::string, uint64_t> counters() const override { return {{"frames", frames_.load()}}; }
+
+    core::CameraInfo cameraInfo() const;
+
+private:
+    void produce(core::Stamp stamp) override;
+
+    core::CameraDescription description_;
+    std::shared_ptr<const AnalyticWorld> world_;
+    Eigen::Isometry3d bodyFromCamera_;
+    // One ray per pixel in the camera body frame, undistorted once here rather than per frame.
+    std::vector<Eigen::Vector3d> rays_;
+    std::atomic<uint64_t> frames_{0};
+};
+
+}  // namespace livgm::drivers::sim

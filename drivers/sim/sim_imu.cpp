@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "sim_imu.hpp"
+
+#include <cmath>
+
+namespace livgm::drivers::sim {
+
+SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world)
+    : PeriodicDevice(description.name,
+                     core::Duration(static_cast<int64_t>(std::llround(1e9 / description.rateHz))),
+                     world->origin()),
+      description_(description),
+      world_(std::move(world)),
+      bodyFromImu_(toIsometry(description.extrinsic)),
+      noise_(world_->seed() * 104729 + 2) {}
+
+void SimImu::produce(core::Stamp stamp) {
+    const BodyMotion motion = world_->motionAt(stamp);
+    const Eigen::Matrix3d imuFromBody = bodyFromImu_.linear().transpose();
+    // A lever arm adds ω × (ω × r) to the specific force; the v1 rig puts IMUs near the body
+    // origin, and the synthetic world models lever arms properly.
+    const Eigen::Vector3d gyro = imuFromBody * motion.angularVelocity;
+    const Eigen::Vector3d accel = imuFromBody * motion.specificForce;
+    // Discrete white noise: density · √rate.
+    const double sq = std::sqrt(description_.rateHz);
+    const double gyroSigma = description_.gyroNoise * sq, accelSigma = description_.accelNoise * sq;
+
+    auto imu = std::make_shared<core::Imu>();
+    imu->header.stamp = stamp;
+    imu->header.frameId = description_.frameId;
+    imu->angularVelocity = {gyro.x() + noise_(gyroSigma), gyro.y() + noise_(gyroSigma),
+                            gyro.z() + noise_(gyroSigma)};
+    imu->linearAcceleration = {accel.x() + noise_(accelSigma), accel.y() + noise_(accelSigma),
+                               accel.z() + noise_(accelSigma)};
+    for (int i = 0; i < 3; ++i) {
+        imu->angularVelocityCovariance[i * 4] = gyroSigma * gyroSigma;
+        imu->linearAccelerationCovariance[i * 4] = accelSigma * accelSigma;
+    }
+    imu->header.receiveTime = core::rigNow();
+    ++samples_;
+    bus().publish({description_.topic, std::move(imu)});
+}
+
+}  // namespace livgm::drivers::sim

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// SimImu: the rig's motion as an IMU measures it, with white noise from the rig file.
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include "analytic_world.hpp"
+#include "gaussian_noise.hpp"
+#include "livgm/drivers/periodic_device.hpp"
+
+namespace livgm::drivers::sim {
+
+class SimImu final : public PeriodicDevice {
+public:
+    SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world);
+    std::map<std::string, uint64_t> counters() const override { return {{"samples", samples_.load()}}; }
+
+private:
+    void produce(core::Stamp stamp) override;
+
+    core::ImuDescription description_;
+    std::shared_ptr<const AnalyticWorld> world_;
+    Eigen::Isometry3d bodyFromImu_;
+    GaussianNoise noise_;
+    std::atomic<uint64_t> samples_{0};
+};
+
+}  // namespace livgm::drivers::sim

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/drivers/device_factory.hpp"
+
+#include "../sim/sim_camera.hpp"
+#include "../sim/sim_imu.hpp"
+#include "../sim/sim_lidar.hpp"
+
+namespace livgm::drivers {
+
+core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::RigDescription& rig) {
+    std::vector<std::unique_ptr<Device>> devices;
+    // Every simulated device of a rig draws from one world with one time origin, so LiDAR,
+    // IMU and camera agree on where the rig is at any instant.
+    std::shared_ptr<const sim::AnalyticWorld> world;
+    if (rig.hasWorld) world = std::make_shared<sim::AnalyticWorld>(rig.world, core::rigNow());
+    const auto needWorld = [&](const std::string& name) -> core::Status {
+        if (world) return core::Status::ok();
+        return core::Status(core::StatusCode::InvalidInput,
+                            rig.sourceFile + ": device '" + name + "' is simulated but the rig has no world");
+    };
+    for (const auto& d : rig.lidars) {
+        if (auto s = needWorld(d.name); !s.isOk()) return s;
+        devices.push_back(std::make_unique<sim::SimLidar>(d, world));
+    }
+    for (const auto& d : rig.imus) {
+        if (auto s = needWorld(d.name); !s.isOk()) return s;
+        devices.push_back(std::make_unique<sim::SimImu>(d, world));
+    }
+    for (const auto& d : rig.cameras) {
+        if (auto s = needWorld(d.name); !s.isOk()) return s;
+        devices.push_back(std::make_unique<sim::SimCamera>(d, world));
+    }
+    return devices;
+}
+
+}  // namespace livgm::drivers

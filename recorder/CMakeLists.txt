@@ -1,0 +1,16 @@
+# recorder: MCAP writer and reader, ROS 2 CDR encoding and schemas, the recording service.
+# It links core only: it never sees a driver (DESIGN.md §2).
+add_library(livgm_recorder STATIC
+    src/compression.cpp
+    src/log_summary.cpp
+    src/mcap_reader.cpp
+    src/mcap_writer.cpp
+    src/recorder.cpp
+    src/ros2_encoding.cpp
+    src/ros2_schemas.cpp
+    src/session.cpp
+)
+target_include_directories(livgm_recorder PUBLIC include PRIVATE src)
+target_link_libraries(livgm_recorder
+    PUBLIC livgm_core
+    PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB spdlog::spdlog)

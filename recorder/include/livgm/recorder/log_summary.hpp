@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// LogSummary: what `livgm log info` reports about one MCAP log, computed by reading it all.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "livgm/recorder/mcap_reader.hpp"
+
+namespace livgm::recorder {
+
+struct TopicSummary {
+    std::string topic;
+    std::string schema;
+    uint64_t messages = 0;
+    uint64_t bytes = 0;              // CDR payload bytes
+    int64_t firstStampNs = 0;        // measurement times (MCAP publishTime)
+    int64_t lastStampNs = 0;
+    int64_t largestGapNs = 0;        // between consecutive stamps
+    int64_t largestGapAtNs = 0;      // the stamp that ends that gap
+    double rateHz() const;
+};
+
+struct LogSummary {
+    std::string path;
+    ScanReport scan;
+    std::vector<TopicSummary> topics;  // in channel order
+    // Set when the file's Statistics disagree with what was read (a writer bug or damage).
+    std::string statisticsMismatch;
+};
+
+LogSummary summarizeLog(const std::string& path);
+
+}  // namespace livgm::recorder

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// McapWriter: writes an indexed, chunked MCAP file with a full summary section.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "livgm/core/status.hpp"
+#include "livgm/recorder/mcap_records.hpp"
+
+namespace livgm::recorder {
+
+struct McapWriterOptions {
+    std::string profile = "ros2";
+    std::string library = "livgm";
+    Compression compression = Compression::Zstd;
+    // A chunk is closed when its records reach this size. Chunks are the unit a crash can
+    // lose, so the recorder also closes them on a timer (flushChunk).
+    size_t chunkSize = 4 * 1024 * 1024;
+    int zstdLevel = 1;  // fast: the recorder must keep up with the sensors on 2 cores
+};
+
+// Thread-bound: one thread writes a file.
+class McapWriter {
+public:
+    McapWriter() = default;
+    McapWriter(const McapWriter&) = delete;
+    McapWriter& operator=(const McapWriter&) = delete;
+    ~McapWriter();
+
+    core::Status open(const std::string& path, const McapWriterOptions& options);
+
+    // Schemas and channels are written straight into the data section, ahead of any chunk
+    // that uses them, so a reader of a truncated file still knows every channel it meets.
+    core::Result<uint16_t> addSchema(const std::string& name, const std::string& encoding,
+                                     const std::string& data);
+    core::Result<uint16_t> addChannel(const std::string& topic, uint16_t schemaId,
+                                      const std::string& messageEncoding,
+                                      const std::map<std::string, std::string>& metadata);
+
+    core::Status write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
+                       uint64_t publishTime, std::span<const uint8_t> data);
+
+    // Closes the open chunk (compresses it and writes it with its message indexes).
+    core::Status flushChunk();
+    // Bytes of messages waiting in the open chunk.
+    size_t openChunkBytes() const { return chunk_.size(); }
+
+    // Writes the last chunk, Data End, the summary and the footer, and closes the file.
+    core::Status close();
+
+    bool isOpen() const { return fd_ >= 0; }
+    uint64_t bytesWritten() const { return offset_; }
+    uint64_t messageCount() const { return statistics_.messageCount; }
+
+private:
+    core::Status writeBytes(std::span<const uint8_t> bytes);
+    core::Status writeRecord(Opcode opcode, std::span<const uint8_t> content);
+
+    int fd_ = -1;
+    std::string path_;
+    McapWriterOptions options_;
+    uint64_t offset_ = 0;
+    uint32_t crc_ = 0;  // of every byte written so far: Data End carries it
+    std::vector<SchemaRecord> schemas_;
+    std::vector<ChannelRecord> channels_;
+    StatisticsRecord statistics_;
+    std::vector<ChunkIndexRecord> chunkIndexes_;
+
+    // The open chunk: its records, their per-channel index and the time span they cover.
+    std::vector<uint8_t> chunk_;
+    std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> chunkMessageIndex_;
+    uint64_t chunkStart_ = 0;
+    uint64_t chunkEnd_ = 0;
+};
+
+}  // namespace livgm::recorder

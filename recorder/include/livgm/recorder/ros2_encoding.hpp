@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// ROS 2 encoding of core messages: CDR payloads (XCDR1, little-endian) and the ros2msg schema
+// text that lets ROS 2, Foxglove and our own reader decode them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "livgm/core/messages.hpp"
+
+namespace livgm::recorder {
+
+struct Ros2Schema {
+    std::string name;  // "sensor_msgs/msg/Imu"
+    std::string text;  // ros2msg: the top-level .msg, then each dependency after a delimiter
+};
+
+const Ros2Schema& ros2SchemaOf(const core::Payload& payload);
+
+std::vector<uint8_t> encodeCdr(const core::PointCloud& cloud);
+std::vector<uint8_t> encodeCdr(const core::Imu& imu);
+std::vector<uint8_t> encodeCdr(const core::Image& image);
+std::vector<uint8_t> encodeCdr(const core::CompressedImage& image);
+std::vector<uint8_t> encodeCdr(const core::CameraInfo& info);
+std::vector<uint8_t> encodeCdr(const core::Payload& payload);
+
+// The QoS that rosbag2 stores with each channel (offered_qos_profiles): sensor data,
+// best effort, volatile.
+const std::string& ros2SensorQosYaml();
+
+// The byte layout of our PointCloud2 points: x y z intensity (float32), tag line (uint8),
+// t (uint32 ns since the stamp), packed.
+inline constexpr uint32_t kPointStep = 22;
+
+}  // namespace livgm::recorder

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/recorder/ros2_encoding.hpp"
+
+#include <cstring>
+
+#include "cdr_writer.hpp"
+#include "ros2_schemas.hpp"
+
+namespace livgm::recorder {
+namespace {
+
+void putHeader(CdrWriter& w, const core::Header& h) {
+    w.put<int32_t>(h.stamp.rosSeconds());
+    w.put<uint32_t>(h.stamp.rosNanoseconds());
+    w.string(h.frameId);
+}
+
+void putVector3(CdrWriter& w, const core::Vector3& v) {
+    w.put(v.x), w.put(v.y), w.put(v.z);
+}
+
+struct PointFieldSpec {
+    const char* name;
+    uint32_t offset;
+    uint8_t datatype;  // sensor_msgs/PointField: UINT8=2 UINT32=6 FLOAT32=7
+};
+
+constexpr PointFieldSpec kPointFields[] = {
+    {"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"intensity", 12, 7},
+    {"tag", 16, 2}, {"line", 17, 2}, {"t", 18, 6},
+};
+
+}  // namespace
+
+std::vector<uint8_t> encodeCdr(const core::PointCloud& cloud) {
+    const size_t n = cloud.points.size();
+    CdrWriter w(n * kPointStep + 256);
+    putHeader(w, cloud.header);
+    w.put<uint32_t>(1);  // height: unordered cloud
+    w.put<uint32_t>(static_cast<uint32_t>(n));
+    w.put<uint32_t>(std::size(kPointFields));
+    for (const auto& f : kPointFields) {
+        w.string(f.name);
+        w.put<uint32_t>(f.offset);
+        w.put<uint8_t>(f.datatype);
+        w.put<uint32_t>(1);
+    }
+    w.put<uint8_t>(0);  // is_bigendian
+    w.put<uint32_t>(kPointStep);
+    w.put<uint32_t>(static_cast<uint32_t>(n * kPointStep));
+    std::vector<uint8_t> data(n * kPointStep);
+    uint8_t* out = data.data();
+    for (const auto& p : cloud.points) {
+        std::memcpy(out + 0, &p.x, 4);
+        std::memcpy(out + 4, &p.y, 4);
+        std::memcpy(out + 8, &p.z, 4);
+        std::memcpy(out + 12, &p.intensity, 4);
+        out[16] = p.tag;
+        out[17] = p.line;
+        std::memcpy(out + 18, &p.offsetNs, 4);
+        out += kPointStep;
+    }
+    w.byteSequence(data);
+    w.put<uint8_t>(1);  // is_dense: the driver never writes invalid points
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::Imu& imu) {
+    CdrWriter w(320);
+    putHeader(w, imu.header);
+    // No orientation estimate: identity quaternion and covariance[0] = -1, per sensor_msgs/Imu.
+    w.put(0.0), w.put(0.0), w.put(0.0), w.put(1.0);
+    std::array<double, 9> noOrientation{};
+    noOrientation[0] = -1;
+    w.fixedArray<double>(noOrientation);
+    putVector3(w, imu.angularVelocity);
+    w.fixedArray<double>(imu.angularVelocityCovariance);
+    putVector3(w, imu.linearAcceleration);
+    w.fixedArray<double>(imu.linearAccelerationCovariance);
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::Image& image) {
+    CdrWriter w(image.data.size() + 128);
+    putHeader(w, image.header);
+    w.put<uint32_t>(image.height);
+    w.put<uint32_t>(image.width);
+    w.string(image.encoding);
+    w.put<uint8_t>(0);
+    w.put<uint32_t>(image.step);
+    w.byteSequence(image.data);
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::CompressedImage& image) {
+    CdrWriter w(image.data.size() + 64);
+    putHeader(w, image.header);
+    w.string(image.format);
+    w.byteSequence(image.data);
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::CameraInfo& info) {
+    CdrWriter w(400);
+    putHeader(w, info.header);
+    w.put<uint32_t>(info.height);
+    w.put<uint32_t>(info.width);
+    w.string(info.distortionModel);
+    w.sequence<double>(info.d);
+    w.fixedArray<double>(info.k);
+    w.fixedArray<double>(info.r);
+    w.fixedArray<double>(info.p);
+    w.put<uint32_t>(0);  // binning_x
+    w.put<uint32_t>(0);  // binning_y
+    for (int i = 0; i < 4; ++i) w.put<uint32_t>(0);  // roi: the full image
+    w.put<uint8_t>(0);                               // do_rectify
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::Payload& payload) {
+    return std::visit([](const auto& p) { return encodeCdr(*p); }, payload);
+}
+
+const Ros2Schema& ros2SchemaOf(const core::Payload& payload) {
+    return std::visit(
+        [](const auto& p) -> const Ros2Schema& {
+            using T = std::decay_t<decltype(*p)>;
+            if constexpr (std::is_same_v<T, core::PointCloud>) return schemas::pointCloud2();
+            else if constexpr (std::is_same_v<T, core::Imu>) return schemas::imu();
+            else if constexpr (std::is_same_v<T, core::Image>) return schemas::image();
+            else if constexpr (std::is_same_v<T, core::CompressedImage>) return schemas::compressedImage();
+            else return schemas::cameraInfo();
+        },
+        payload);
+}
+
+}  // namespace livgm::recorder

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: MIT
+// ros2msg schema texts of the sensor_msgs types we record.
+#pragma once
+
+#include "livgm/recorder/ros2_encoding.hpp"
+
+namespace livgm::recorder::schemas {
+
+const Ros2Schema& pointCloud2();
+const Ros2Schema& imu();
+const Ros2Schema& image();
+const Ros2Schema& compressedImage();
+const Ros2Schema& cameraInfo();
+
+}  // namespace livgm::recorder::schemas
