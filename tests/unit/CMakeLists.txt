@@ -1,1 +1,25 @@
+include(GoogleTest)
 
+# One test executable per module; each links only the module under test (and core).
+function(livgm_unit_tests name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE LIVGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+livgm_unit_tests(livgm_core_tests
+    SOURCES core/bounded_queue_test.cpp core/bus_test.cpp core/duration_text_test.cpp
+            core/json_writer_test.cpp core/rig_description_test.cpp core/stamp_test.cpp
+    LIBS livgm_core)
+
+livgm_unit_tests(livgm_recorder_tests
+    SOURCES recorder/cdr_golden_test.cpp recorder/log_summary_test.cpp recorder/mcap_damage_test.cpp
+            recorder/mcap_round_trip_test.cpp recorder/recorder_test.cpp recorder/test_log.cpp
+    LIBS livgm_recorder)
+target_include_directories(livgm_recorder_tests PRIVATE recorder)
+
+livgm_unit_tests(livgm_drivers_tests
+    SOURCES drivers/sim_devices_test.cpp
+    LIBS livgm_drivers Eigen3::Eigen)

@@ -1,0 +1,88 @@
+// Encodes the golden messages of tests/unit/recorder/cdr_golden_test.cpp with the reference
+// CDR serializer (@foxglove/rosmsg2-serialization) and the standard ROS 2 Humble definitions
+// (@foxglove/rosmsg-msgs-common), independent of our own schema text.
+//   node make_cdr_golden.mjs OUTDIR   writes OUTDIR/<name>.hex
+//   node make_cdr_golden.mjs --check DIR   exits 1 unless DIR's files equal the oracle's output
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
+import { requireTool } from "./npm_tools.mjs";
+
+const { ros2humble } = requireTool("@foxglove/rosmsg-msgs-common");
+const { MessageWriter } = requireTool("@foxglove/rosmsg2-serialization");
+
+const definitionsOf = (root) => {
+  const out = [];
+  const visit = (name) => {
+    if (out.some((d) => d.name === name)) return;
+    const def = ros2humble[name];
+    out.push(def);
+    for (const f of def.definitions) if (f.isComplex) visit(f.type);
+  };
+  visit(root);
+  return out;
+};
+const header = { stamp: { sec: 1700000000, nanosec: 123456789 }, frame_id: "" };
+const diag = (v) => [v, 0, 0, 0, v, 0, 0, 0, v];
+const f32 = (...values) => Array.from(new Uint8Array(new Float32Array(values).buffer));
+const u32 = (v) => Array.from(new Uint8Array(new Uint32Array([v]).buffer));
+const point = (x, y, z, intensity, tag, line, t) => [...f32(x, y, z, intensity), tag, line, ...u32(t)];
+const field = (name, offset, datatype) => ({ name, offset, datatype, count: 1 });
+
+const golden = {
+  imu: ["sensor_msgs/Imu", {
+    header: { ...header, frame_id: "livox_imu" },
+    orientation: { x: 0, y: 0, z: 0, w: 1 },
+    orientation_covariance: [-1, 0, 0, 0, 0, 0, 0, 0, 0],
+    angular_velocity: { x: 0.1, y: -0.2, z: 0.3 },
+    angular_velocity_covariance: diag(0.01),
+    linear_acceleration: { x: 1, y: 2, z: 9.81 },
+    linear_acceleration_covariance: diag(0.02),
+  }],
+  point_cloud2: ["sensor_msgs/PointCloud2", {
+    header: { ...header, frame_id: "livox_frame" },
+    height: 1, width: 2,
+    fields: [field("x", 0, 7), field("y", 4, 7), field("z", 8, 7), field("intensity", 12, 7),
+             field("tag", 16, 2), field("line", 17, 2), field("t", 18, 6)],
+    is_bigendian: false, point_step: 22, row_step: 44,
+    data: new Uint8Array([...point(1.5, -2.25, 0.5, 100, 0, 3, 0), ...point(10, 20, -3, 7, 16, 5, 4167)]),
+    is_dense: true,
+  }],
+  image: ["sensor_msgs/Image", {
+    header: { ...header, frame_id: "camera" },
+    height: 2, width: 4, encoding: "bayer_rggb8", is_bigendian: 0, step: 4,
+    data: new Uint8Array([0, 1, 2, 3, 4, 5, 6, 7]),
+  }],
+  compressed_image: ["sensor_msgs/CompressedImage", {
+    header: { ...header, frame_id: "camera" }, format: "jpeg", data: new Uint8Array([1, 2, 3]),
+  }],
+  camera_info: ["sensor_msgs/CameraInfo", {
+    header: { ...header, frame_id: "camera" },
+    height: 512, width: 640, distortion_model: "plumb_bob",
+    d: [0.1, -0.05, 0.001, 0.002, 0],
+    k: [400, 0, 320, 0, 400, 256, 0, 0, 1],
+    r: [1, 0, 0, 0, 1, 0, 0, 0, 1],
+    p: [400, 0, 320, 0, 0, 400, 256, 0, 0, 0, 1, 0],
+    binning_x: 0, binning_y: 0,
+    roi: { x_offset: 0, y_offset: 0, height: 0, width: 0, do_rectify: false },
+  }],
+};
+
+const args = process.argv.slice(2);
+const check = args[0] === "--check";
+const dir = check ? args[1] : args[0];
+mkdirSync(dir, { recursive: true });
+let mismatches = 0;
+for (const [name, [type, message]] of Object.entries(golden)) {
+  const bytes = new MessageWriter(definitionsOf(type)).writeMessage(message);
+  const hex = Buffer.from(bytes).toString("hex") + "\n";
+  const path = `${dir}/${name}.hex`;
+  if (check) {
+    if (readFileSync(path, "utf8") !== hex) {
+      console.error(`FAIL: ${path} differs from the reference serializer's output`);
+      mismatches++;
+    }
+  } else {
+    writeFileSync(path, hex);
+  }
+}
+if (check && !mismatches) console.log(`golden CDR files in ${dir} match the reference serializer`);
+process.exit(mismatches ? 1 : 0);

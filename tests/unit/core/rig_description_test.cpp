@@ -1,0 +1,109 @@
+#include "livgm/core/rig_description.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+namespace livgm::core {
+namespace {
+
+const char* kMinimalRig = R"(rig: bench
+world:
+  scene: box_room
+imus:
+  - name: imu
+    driver: sim
+    rate_hz: 200
+)";
+
+std::string errorOf(const std::string& yaml) {
+    const auto r = parseRigDescription(yaml, "rig.yaml");
+    EXPECT_FALSE(r.isOk()) << "accepted:\n" << yaml;
+    if (r.isOk()) return "";
+    EXPECT_EQ(r.status().code(), StatusCode::InvalidInput);
+    return r.status().message();
+}
+
+}  // namespace
+
+TEST(RigDescription, LoadsTheSimulatedRigOfTheReadme) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    EXPECT_EQ(rig->name, "sim");
+    ASSERT_EQ(rig->lidars.size(), 1u);
+    EXPECT_EQ(rig->lidars[0].pointsPerSecond, 240000);
+    EXPECT_EQ(rig->lidars[0].scanPeriod, std::chrono::milliseconds(100));
+    ASSERT_EQ(rig->imus.size(), 1u);
+    EXPECT_EQ(rig->imus[0].rateHz, 200);
+    ASSERT_EQ(rig->cameras.size(), 1u);
+    EXPECT_EQ(rig->cameras[0].width, 640u);
+    EXPECT_EQ(rig->cameras[0].encoding, "bayer_rggb8");
+    EXPECT_TRUE(rig->hasWorld);
+}
+
+TEST(RigDescription, ATypoInAKeyNamesTheKeyTheLineAndTheLikelyFix) {
+    std::string yaml = kMinimalRig;
+    yaml.replace(yaml.find("rate_hz"), 7, "rate_hzz");
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find("rig.yaml:7:"), std::string::npos) << e;
+    EXPECT_NE(e.find("imus[0].rate_hzz"), std::string::npos) << e;
+    EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+    EXPECT_NE(e.find("did you mean 'rate_hz'"), std::string::npos) << e;
+}
+
+TEST(RigDescription, AWrongTypeIsAnError) {
+    std::string yaml = kMinimalRig;
+    yaml.replace(yaml.find("200"), 3, "fast");
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find("rig.yaml:7: imus[0].rate_hz: expected a number, found 'fast'"), std::string::npos) << e;
+}
+
+TEST(RigDescription, AnOutOfRangeNumberSaysTheRange) {
+    std::string yaml = kMinimalRig;
+    yaml.replace(yaml.find("200"), 3, "-3");
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find("imus[0].rate_hz: -3 is out of range [1, 4000]"), std::string::npos) << e;
+}
+
+TEST(RigDescription, AMissingRequiredValueIsAnError) {
+    std::string yaml = kMinimalRig;
+    yaml.erase(yaml.find("    driver: sim\n"), 16);
+    const std::string e = errorOf(yaml);
+    EXPECT_NE(e.find("imus[0].driver: required value is missing"), std::string::npos) << e;
+    EXPECT_NE(e.find("rig.yaml:5:"), std::string::npos) << e;  // the entry that lacks it
+}
+
+TEST(RigDescription, AnUnknownDriverListsTheKnownOnes) {
+    std::string yaml = kMinimalRig;
+    yaml.replace(yaml.find("driver: sim"), 11, "driver: bmi088");
+    EXPECT_NE(errorOf(yaml).find("'bmi088' is not one of: sim"), std::string::npos);
+}
+
+TEST(RigDescription, SimulatedDevicesNeedAWorld) {
+    std::string yaml = kMinimalRig;
+    yaml.erase(yaml.find("world:"), std::string("world:\n  scene: box_room\n").size());
+    EXPECT_NE(errorOf(yaml).find("need a 'world:' section"), std::string::npos);
+}
+
+TEST(RigDescription, EmptyBrokenAndDevicelessFilesAreErrors) {
+    EXPECT_NE(errorOf("").find("the file is empty"), std::string::npos);
+    EXPECT_NE(errorOf("rig: [unclosed\n").find("not valid YAML"), std::string::npos);
+    EXPECT_NE(errorOf("- a\n- b\n").find("must be a mapping"), std::string::npos);
+    EXPECT_NE(errorOf("rig: x\n").find("no devices"), std::string::npos);
+    EXPECT_NE(errorOf("rig: a/b\nimus: []\n").find("letters, digits"), std::string::npos);
+}
+
+TEST(RigDescription, AMissingFileSaysSo) {
+    const auto r = loadRigDescription("/nonexistent/rig.yaml");
+    ASSERT_FALSE(r.isOk());
+    EXPECT_NE(r.status().message().find("/nonexistent/rig.yaml: cannot open"), std::string::npos);
+}
+
+TEST(RigDescription, ListsOfTheWrongLengthAreErrors) {
+    const std::string yaml = std::string(kMinimalRig) +
+                             "    extrinsic: {translation: [0, 0], rotation_rpy_deg: [0, 0, 0]}\n";
+    EXPECT_NE(errorOf(yaml).find("imus[0].extrinsic.translation: expected 3 numbers, found 2"),
+              std::string::npos);
+}
+
+}  // namespace livgm::core

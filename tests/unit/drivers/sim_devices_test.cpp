@@ -1,0 +1,152 @@
+// The simulated twins behind the Device contract: rates, per-point timing, and measurements
+// that agree with the analytic world they are drawn from.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "../../../drivers/sim/sim_camera.hpp"
+#include "../../../drivers/sim/sim_imu.hpp"
+#include "../../../drivers/sim/sim_lidar.hpp"
+#include "livgm/core/rig_description.hpp"
+#include "livgm/drivers/device_factory.hpp"
+
+namespace livgm::drivers::sim {
+namespace {
+
+std::vector<core::Message> runFor(Device& device, std::chrono::milliseconds duration) {
+    core::Bus bus;
+    auto queue = bus.subscribe("test", 100000);
+    EXPECT_EQ(device.state(), DeviceState::Unconfigured);
+    EXPECT_TRUE(device.configure(bus).isOk());
+    EXPECT_EQ(device.state(), DeviceState::Configured);
+    EXPECT_TRUE(device.start().isOk());
+    EXPECT_EQ(device.state(), DeviceState::Running);
+    std::this_thread::sleep_for(duration);
+    EXPECT_TRUE(device.stop().isOk());
+    EXPECT_EQ(device.state(), DeviceState::Configured);
+    std::vector<core::Message> messages;
+    while (auto m = queue->pop(std::chrono::milliseconds(0))) messages.push_back(*m);
+    return messages;
+}
+
+core::WorldDescription walk() { return {}; }
+
+}  // namespace
+
+TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
+    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    core::LidarDescription description;
+    description.name = "avia";
+    SimLidar lidar(description, world);
+    const auto messages = runFor(lidar, std::chrono::milliseconds(450));
+    ASSERT_GE(messages.size(), 3u);
+    for (const auto& m : messages) {
+        EXPECT_EQ(m.topic, "/livox/lidar");
+        const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(m.payload);
+        // The room is closed: every one of the 24 000 rays of a 100 ms scan returns.
+        EXPECT_EQ(cloud.points.size(), 24000u);
+        EXPECT_EQ(cloud.points.front().offsetNs, 0u);
+        EXPECT_NEAR(cloud.points[1].offsetNs, 4167, 1);
+        EXPECT_LT(cloud.points.back().offsetNs, 100'000'000u);
+        for (size_t i = 1; i < cloud.points.size(); ++i) ASSERT_GE(cloud.points[i].offsetNs, cloud.points[i - 1].offsetNs);
+        EXPECT_LE(cloud.header.stamp, cloud.header.receiveTime);
+    }
+    // Scans tile time: each starts where the previous one ends.
+    const auto stampOf = [&](size_t i) { return messages[i].header().stamp; };
+    EXPECT_EQ((stampOf(1) - stampOf(0)), std::chrono::milliseconds(100));
+    EXPECT_EQ(lidar.counters().at("scans"), messages.size());
+}
+
+TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
+    const core::Stamp origin = core::rigNow();
+    auto world = std::make_shared<AnalyticWorld>(walk(), origin);
+    core::LidarDescription description;
+    description.name = "avia";
+    description.rangeNoiseM = 0.02;
+    SimLidar lidar(description, world);
+    const auto messages = runFor(lidar, std::chrono::milliseconds(250));
+    ASSERT_FALSE(messages.empty());
+    const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(messages[0].payload);
+    // Re-measure each point's ray in the world at the point's own time: the reported range
+    // differs from the true one by the configured noise, so 3σ bounds nearly all of them.
+    int outliers = 0;
+    double sumSquares = 0;
+    for (const auto& p : cloud.points) {
+        const Eigen::Vector3d v(p.x, p.y, p.z);
+        const RigPose pose = world->poseAt(cloud.header.stamp + core::Duration(p.offsetNs));
+        const auto hit = world->raycast(pose.position, pose.orientation * v.normalized(), 200);
+        ASSERT_TRUE(hit.has_value());
+        const double error = v.norm() - hit->range;
+        sumSquares += error * error;
+        if (std::abs(error) > 0.06) ++outliers;
+    }
+    EXPECT_NEAR(std::sqrt(sumSquares / cloud.points.size()), 0.02, 0.003);
+    EXPECT_LT(outliers, static_cast<int>(cloud.points.size() / 100));
+}
+
+TEST(SimImu, AtRestMeasuresGravityAndNoRotation) {
+    core::WorldDescription still;
+    still.trajectory = "still";
+    auto world = std::make_shared<AnalyticWorld>(still, core::rigNow());
+    core::ImuDescription description;
+    description.name = "imu";
+    SimImu imu(description, world);
+    const auto messages = runFor(imu, std::chrono::milliseconds(300));
+    ASSERT_GE(messages.size(), 50u);  // 200 Hz
+    ASSERT_LE(messages.size(), 62u);
+    for (const auto& m : messages) {
+        const auto& sample = *std::get<std::shared_ptr<const core::Imu>>(m.payload);
+        EXPECT_NEAR(sample.linearAcceleration.z, 9.80665, 1e-6);
+        EXPECT_NEAR(sample.linearAcceleration.x, 0, 1e-6);
+        EXPECT_NEAR(sample.angularVelocity.z, 0, 1e-6);
+    }
+    EXPECT_EQ((messages[1].header().stamp - messages[0].header().stamp), std::chrono::milliseconds(5));
+}
+
+TEST(SimImu, WalkingTurnsAtTheTrajectorysYawRate) {
+    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    // 1 m/s on a 1.5 m circle: a mean yaw rate of 1/1.5 rad/s; sway averages out over 1 s.
+    double sum = 0;
+    const int n = 1000;
+    for (int i = 0; i < n; ++i) {
+        sum += world->motionAt(world->origin() + std::chrono::milliseconds(i * 10)).angularVelocity.z();
+    }
+    EXPECT_NEAR(sum / n, 1 / 1.5, 0.02);
+}
+
+TEST(SimCamera, DeliversTexturedBayerFramesWithCameraInfo) {
+    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    core::CameraDescription description;
+    description.name = "camera";
+    description.width = 160, description.height = 128;
+    description.intrinsics = {100, 100, 80, 64};
+    description.distortion = {0, 0, 0, 0, 0};
+    SimCamera camera(description, world);
+    const auto messages = runFor(camera, std::chrono::milliseconds(350));
+    ASSERT_GE(messages.size(), 4u);
+    const auto& image = *std::get<std::shared_ptr<const core::Image>>(messages[0].payload);
+    EXPECT_EQ(messages[0].topic, "/camera/image_raw");
+    EXPECT_EQ(image.encoding, "bayer_rggb8");
+    EXPECT_EQ(image.data.size(), 160u * 128u);
+    // Texture, not flat colour: neighbouring same-colour pixels differ across the frame.
+    int edges = 0;
+    for (size_t i = 2; i < image.data.size(); ++i) edges += std::abs(image.data[i] - image.data[i - 2]) > 8;
+    EXPECT_GT(edges, 500);
+    EXPECT_EQ(messages[1].topic, "/camera/camera_info");
+    const auto& info = *std::get<std::shared_ptr<const core::CameraInfo>>(messages[1].payload);
+    EXPECT_EQ(info.header.stamp, image.header.stamp);
+    EXPECT_EQ(info.k[0], 100);
+    EXPECT_EQ(info.distortionModel, "plumb_bob");
+}
+
+TEST(DeviceFactory, BuildsEveryDeviceOfTheSimulatedRig) {
+    const auto rig = core::loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+    ASSERT_TRUE(rig.isOk());
+    const auto devices = createDevices(rig.value());
+    ASSERT_TRUE(devices.isOk()) << devices.status().message();
+    ASSERT_EQ(devices->size(), 3u);
+    EXPECT_EQ(devices.value()[0]->name(), "avia");
+    EXPECT_EQ(devices.value()[2]->name(), "camera");
+}
+
+}  // namespace livgm::drivers::sim

@@ -1,0 +1,88 @@
+// Our CDR encoder against bytes produced by the reference serializer
+// (tests/interop/make_cdr_golden.mjs, re-checked against the oracle by ctest's cdr_golden_oracle).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "livgm/recorder/ros2_encoding.hpp"
+
+namespace livgm::recorder {
+namespace {
+
+std::vector<uint8_t> golden(const std::string& name) {
+    std::ifstream in(LIVGM_SOURCE_DIR "/tests/unit/recorder/golden/" + name + ".hex");
+    EXPECT_TRUE(in) << "missing golden file " << name;
+    std::string hex;
+    in >> hex;
+    std::vector<uint8_t> bytes;
+    for (size_t i = 0; i + 1 < hex.size(); i += 2) bytes.push_back(static_cast<uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+    return bytes;
+}
+
+core::Header header(const char* frame) {
+    core::Header h;
+    h.stamp = core::Stamp::fromNanoseconds(1'700'000'000'123'456'789);
+    h.frameId = frame;
+    return h;
+}
+
+}  // namespace
+
+TEST(CdrGolden, Imu) {
+    core::Imu imu;
+    imu.header = header("livox_imu");
+    imu.angularVelocity = {0.1, -0.2, 0.3};
+    imu.linearAcceleration = {1, 2, 9.81};
+    imu.angularVelocityCovariance = {0.01, 0, 0, 0, 0.01, 0, 0, 0, 0.01};
+    imu.linearAccelerationCovariance = {0.02, 0, 0, 0, 0.02, 0, 0, 0, 0.02};
+    const auto bytes = encodeCdr(imu);
+    EXPECT_EQ(bytes, golden("imu"));
+    EXPECT_EQ(bytes.size(), 324u);
+}
+
+TEST(CdrGolden, PointCloud2) {
+    core::PointCloud cloud;
+    cloud.header = header("livox_frame");
+    cloud.points = {{1.5f, -2.25f, 0.5f, 100, 0, 3, 0}, {10, 20, -3, 7, 16, 5, 4167}};
+    EXPECT_EQ(encodeCdr(cloud), golden("point_cloud2"));
+}
+
+TEST(CdrGolden, Image) {
+    core::Image image;
+    image.header = header("camera");
+    image.width = 4, image.height = 2, image.step = 4;
+    image.encoding = "bayer_rggb8";
+    image.data = {0, 1, 2, 3, 4, 5, 6, 7};
+    EXPECT_EQ(encodeCdr(image), golden("image"));
+}
+
+TEST(CdrGolden, CompressedImage) {
+    core::CompressedImage image;
+    image.header = header("camera");
+    image.format = "jpeg";
+    image.data = {1, 2, 3};
+    EXPECT_EQ(encodeCdr(image), golden("compressed_image"));
+}
+
+TEST(CdrGolden, CameraInfo) {
+    core::CameraInfo info;
+    info.header = header("camera");
+    info.width = 640, info.height = 512;
+    info.distortionModel = "plumb_bob";
+    info.d = {0.1, -0.05, 0.001, 0.002, 0};
+    info.k = {400, 0, 320, 0, 400, 256, 0, 0, 1};
+    info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.p = {400, 0, 320, 0, 0, 400, 256, 0, 0, 0, 1, 0};
+    EXPECT_EQ(encodeCdr(info), golden("camera_info"));
+}
+
+TEST(Ros2Schemas, NameTheirDependenciesAsTheFieldsReferenceThem) {
+    // Foxglove's parser rejects "MSG: std_msgs/msg/Header" for a field typed std_msgs/Header.
+    const auto& text = ros2SchemaOf(std::make_shared<const core::Imu>()).text;
+    EXPECT_NE(text.find("\n" + std::string(80, '=') + "\nMSG: std_msgs/Header\n"), std::string::npos);
+    EXPECT_EQ(text.find("MSG: std_msgs/msg/"), std::string::npos);
+    EXPECT_EQ(ros2SchemaOf(std::make_shared<const core::PointCloud>()).name, "sensor_msgs/msg/PointCloud2");
+}
+
+}  // namespace livgm::recorder
