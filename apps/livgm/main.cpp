@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // livgm: the one binary of the rig stack, with a subcommand per job.
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? 0 : 2;
     }
+    // Logs go to stderr: stdout carries results (the log path, --json) for scripts.
+    spdlog::set_default_logger(spdlog::stderr_color_mt("livgm"));
     spdlog::set_pattern("%H:%M:%S.%e %^%l%$ %v");
     for (const auto& [sub, run] : commands) {
         if (sub->parsed()) return run();
