@@ -5,6 +5,9 @@ add_test(NAME cli_bad_input_and_help
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/cli)
 
+add_test(NAME module_boundaries
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/module_boundaries.sh ${PROJECT_SOURCE_DIR})
+
 find_program(NODE node)
 if(NOT NODE)
     message(WARNING "node not found: the interop tests are not registered (run scripts/bootstrap)")

@@ -29,31 +29,59 @@ struct RecordOptions {
     size_t queueCapacity = 4096;
 };
 
-int record(const RecordOptions& options) {
-    auto rig = core::loadRigDescription(options.rig);
-    if (!rig.isOk()) {
-        std::cerr << "livgm record: " << rig.status().message() << "\n";
-        return 2;
-    }
-    auto duration = core::parseDuration(options.duration);
-    if (!duration.isOk()) {
-        std::cerr << "livgm record: --duration: " << duration.status().message() << "\n";
-        return 2;
-    }
-    recorder::Compression compression;
-    if (!recorder::compressionFromName(options.compression, compression)) {
-        std::cerr << "livgm record: --compression: '" << options.compression
-                  << "' is not one of zstd, lz4, none\n";
-        return 2;
-    }
-    auto devices = drivers::createDevices(rig.value());
-    if (!devices.isOk()) {
-        std::cerr << "livgm record: " << devices.status().message() << "\n";
-        return 2;
-    }
+// What a recording needs, checked before anything touches the disk.
+struct Inputs {
+    core::RigDescription rig;
+    core::Duration duration{};
+    recorder::Compression compression = recorder::Compression::Zstd;
+    std::vector<std::unique_ptr<drivers::Device>> devices;
+};
 
+// Returns the error to print, or empty when every input is good.
+std::string loadInputs(const RecordOptions& options, Inputs& in) {
+    auto rig = core::loadRigDescription(options.rig);
+    if (!rig.isOk()) return rig.status().message();
+    in.rig = std::move(rig).value();
+    auto duration = core::parseDuration(options.duration);
+    if (!duration.isOk()) return "--duration: " + duration.status().message();
+    in.duration = duration.value();
+    if (!recorder::compressionFromName(options.compression, in.compression)) {
+        return "--compression: '" + options.compression + "' is not one of zstd, lz4, none";
+    }
+    auto devices = drivers::createDevices(in.rig);
+    if (!devices.isOk()) return devices.status().message();
+    in.devices = std::move(devices).value();
+    return "";
+}
+
+// Brings the devices up and waits for the end of the recording; returns why it ended.
+std::string runDevices(Inputs& in, core::Bus& bus, const std::string& sessionDir) {
+    for (auto& device : in.devices) {
+        core::Status s = device->configure(bus);
+        if (s.isOk()) s = device->start();
+        if (!s.isOk()) {
+            spdlog::error("{}: {}", device->name(), s.message());
+            return "error: " + device->name() + ": " + s.message();
+        }
+    }
+    spdlog::info("recording {} into {}{}", in.rig.name, sessionDir, in.duration.count() > 0 ? "" : " until Ctrl-C");
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    const auto deadline = std::chrono::steady_clock::now() + in.duration;
+    while (!gStopSignal && (in.duration.count() == 0 || std::chrono::steady_clock::now() < deadline)) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return gStopSignal ? "signal " + std::to_string(gStopSignal) : "duration reached";
+}
+
+int record(const RecordOptions& options) {
+    Inputs in;
+    if (const std::string error = loadInputs(options, in); !error.empty()) {
+        std::cerr << "livgm record: " << error << "\n";
+        return 2;
+    }
     const core::Stamp start = core::rigNow();
-    auto dir = recorder::createSessionDir(options.out, rig->name, options.rig, start);
+    auto dir = recorder::createSessionDir(options.out, in.rig.name, options.rig, start);
     if (!dir.isOk()) {
         std::cerr << "livgm record: " << dir.status().message() << "\n";
         return 1;
@@ -61,7 +89,7 @@ int record(const RecordOptions& options) {
     core::Bus bus;
     recorder::RecorderOptions recorderOptions;
     recorderOptions.path = dir.value() + "/" + recorder::logFileName(0);
-    recorderOptions.mcap.compression = compression;
+    recorderOptions.mcap.compression = in.compression;
     recorderOptions.mcap.library = "livgm " LIVGM_VERSION;
     auto recorder = recorder::Recorder::open(recorderOptions, bus.subscribe("recorder", options.queueCapacity));
     if (!recorder.isOk()) {
@@ -69,30 +97,10 @@ int record(const RecordOptions& options) {
         return 1;
     }
     recorder.value()->start();
-
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-    std::string stopReason = "duration reached";
-    for (auto& device : devices.value()) {
-        core::Status s = device->configure(bus);
-        if (s.isOk()) s = device->start();
-        if (!s.isOk()) {
-            spdlog::error("{}: {}", device->name(), s.message());
-            stopReason = "error: " + s.message();
-            break;
-        }
-    }
-    spdlog::info("recording {} into {}{}", rig->name, dir.value(),
-                 duration->count() > 0 ? "" : " until Ctrl-C");
-    const auto deadline = std::chrono::steady_clock::now() + duration.value();
-    while (stopReason == "duration reached" && !gStopSignal &&
-           (duration->count() == 0 || std::chrono::steady_clock::now() < deadline)) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (gStopSignal) stopReason = "signal " + std::to_string(gStopSignal);
+    const std::string stopReason = runDevices(in, bus, dir.value());
 
     recorder::SessionReport report;
-    for (auto& device : devices.value()) {
+    for (auto& device : in.devices) {
         (void)device->stop();
         report.devices.push_back({device->name(), drivers::toString(device->state()), device->counters(),
                                   device->lastError()});
@@ -100,7 +108,7 @@ int record(const RecordOptions& options) {
     bus.close();
     const core::Status written = recorder.value()->finish();
     report.softwareVersion = LIVGM_VERSION;
-    report.rigName = rig->name;
+    report.rigName = in.rig.name;
     report.rigFile = options.rig;
     report.start = start;
     report.stop = core::rigNow();

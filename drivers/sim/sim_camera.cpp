@@ -25,9 +25,7 @@ Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<do
 }  // namespace
 
 SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const AnalyticWorld> world)
-    : PeriodicDevice(description.name,
-                     core::Duration(static_cast<int64_t>(std::llround(1e9 / description.rateHz))),
-                     world->origin()),
+    : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),
       bodyFromCamera_(toIsometry(description.extrinsic)) {

@@ -6,9 +6,7 @@
 namespace livgm::drivers::sim {
 
 SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world)
-    : PeriodicDevice(description.name,
-                     core::Duration(static_cast<int64_t>(std::llround(1e9 / description.rateHz))),
-                     world->origin()),
+    : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),
       bodyFromImu_(toIsometry(description.extrinsic)),

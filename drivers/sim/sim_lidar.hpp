@@ -23,6 +23,7 @@ public:
 
 private:
     void produce(core::Stamp stamp) override;
+    core::Duration completionDelay() const override { return description_.scanPeriod; }
 
     core::LidarDescription description_;
     std::shared_ptr<const AnalyticWorld> world_;

@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/drivers/periodic_device.hpp"
 
+#include <cmath>
+
 namespace livgm::drivers {
 
 using core::Status;
 using core::StatusCode;
+
+core::Duration periodOf(double rateHz) {
+    return core::Duration(static_cast<int64_t>(std::llround(1e9 / rateHz)));
+}
 
 PeriodicDevice::PeriodicDevice(std::string name, core::Duration period, core::Stamp gridOrigin)
     : name_(std::move(name)), period_(period), gridOrigin_(gridOrigin) {}
@@ -30,6 +36,14 @@ Status PeriodicDevice::start() {
     return Status::ok();
 }
 
+Status PeriodicDevice::produceAt(core::Stamp stamp) {
+    if (state_ != DeviceState::Configured) {
+        return Status(StatusCode::Internal, name_ + ": produceAt needs a configured, stopped device");
+    }
+    produce(stamp);
+    return Status::ok();
+}
+
 Status PeriodicDevice::stop() {
     {
         std::lock_guard lock(mutex_);
@@ -51,7 +65,7 @@ void PeriodicDevice::run() {
     const auto untilFirst = firstStamp - now;
     while (true) {
         const core::Stamp stamp = gridOrigin_ + period_ * k;
-        const auto due = steadyStart + untilFirst + (stamp - firstStamp);
+        const auto due = steadyStart + untilFirst + (stamp - firstStamp) + completionDelay();
         {
             std::unique_lock lock(mutex_);
             if (wake_.wait_until(lock, due, [&] { return stopRequested_; })) return;

@@ -13,20 +13,20 @@
 namespace livgm::drivers::sim {
 namespace {
 
-std::vector<core::Message> runFor(Device& device, std::chrono::milliseconds duration) {
+std::vector<core::Message> drain(core::MessageQueue& queue) {
+    std::vector<core::Message> messages;
+    while (auto m = queue.pop(std::chrono::milliseconds(0))) messages.push_back(*m);
+    return messages;
+}
+
+// Produces `count` samples on the device's time grid starting at `first`, without waiting
+// for real time, so the tests hold on any machine and under sanitizers.
+std::vector<core::Message> sample(PeriodicDevice& device, core::Stamp first, core::Duration period, int count) {
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    EXPECT_EQ(device.state(), DeviceState::Unconfigured);
     EXPECT_TRUE(device.configure(bus).isOk());
-    EXPECT_EQ(device.state(), DeviceState::Configured);
-    EXPECT_TRUE(device.start().isOk());
-    EXPECT_EQ(device.state(), DeviceState::Running);
-    std::this_thread::sleep_for(duration);
-    EXPECT_TRUE(device.stop().isOk());
-    EXPECT_EQ(device.state(), DeviceState::Configured);
-    std::vector<core::Message> messages;
-    while (auto m = queue->pop(std::chrono::milliseconds(0))) messages.push_back(*m);
-    return messages;
+    for (int i = 0; i < count; ++i) EXPECT_TRUE(device.produceAt(first + period * i).isOk());
+    return drain(*queue);
 }
 
 core::WorldDescription walk() { return {}; }
@@ -38,8 +38,8 @@ TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
     core::LidarDescription description;
     description.name = "avia";
     SimLidar lidar(description, world);
-    const auto messages = runFor(lidar, std::chrono::milliseconds(450));
-    ASSERT_GE(messages.size(), 3u);
+    const auto messages = sample(lidar, world->origin(), std::chrono::milliseconds(100), 3);
+    ASSERT_EQ(messages.size(), 3u);
     for (const auto& m : messages) {
         EXPECT_EQ(m.topic, "/livox/lidar");
         const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(m.payload);
@@ -49,12 +49,9 @@ TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
         EXPECT_NEAR(cloud.points[1].offsetNs, 4167, 1);
         EXPECT_LT(cloud.points.back().offsetNs, 100'000'000u);
         for (size_t i = 1; i < cloud.points.size(); ++i) ASSERT_GE(cloud.points[i].offsetNs, cloud.points[i - 1].offsetNs);
-        EXPECT_LE(cloud.header.stamp, cloud.header.receiveTime);
     }
-    // Scans tile time: each starts where the previous one ends.
-    const auto stampOf = [&](size_t i) { return messages[i].header().stamp; };
-    EXPECT_EQ((stampOf(1) - stampOf(0)), std::chrono::milliseconds(100));
-    EXPECT_EQ(lidar.counters().at("scans"), messages.size());
+    EXPECT_EQ(lidar.counters().at("scans"), 3u);
+    EXPECT_EQ(lidar.counters().at("points"), 72000u);
 }
 
 TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
@@ -64,8 +61,8 @@ TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
     description.name = "avia";
     description.rangeNoiseM = 0.02;
     SimLidar lidar(description, world);
-    const auto messages = runFor(lidar, std::chrono::milliseconds(250));
-    ASSERT_FALSE(messages.empty());
+    const auto messages = sample(lidar, origin + std::chrono::seconds(2), std::chrono::milliseconds(100), 1);
+    ASSERT_EQ(messages.size(), 1u);
     const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(messages[0].payload);
     // Re-measure each point's ray in the world at the point's own time: the reported range
     // differs from the true one by the configured noise, so 3σ bounds nearly all of them.
@@ -91,16 +88,44 @@ TEST(SimImu, AtRestMeasuresGravityAndNoRotation) {
     core::ImuDescription description;
     description.name = "imu";
     SimImu imu(description, world);
-    const auto messages = runFor(imu, std::chrono::milliseconds(300));
-    ASSERT_GE(messages.size(), 50u);  // 200 Hz
-    ASSERT_LE(messages.size(), 62u);
+    const auto messages = sample(imu, world->origin(), std::chrono::milliseconds(5), 50);
+    ASSERT_EQ(messages.size(), 50u);
     for (const auto& m : messages) {
         const auto& sample = *std::get<std::shared_ptr<const core::Imu>>(m.payload);
         EXPECT_NEAR(sample.linearAcceleration.z, 9.80665, 1e-6);
         EXPECT_NEAR(sample.linearAcceleration.x, 0, 1e-6);
         EXPECT_NEAR(sample.angularVelocity.z, 0, 1e-6);
     }
-    EXPECT_EQ((messages[1].header().stamp - messages[0].header().stamp), std::chrono::milliseconds(5));
+}
+
+TEST(PeriodicDevice, RunsOnItsOwnThreadOnTheSharedTimeGrid) {
+    core::WorldDescription still;
+    still.trajectory = "still";
+    const core::Stamp origin = core::rigNow();
+    auto world = std::make_shared<AnalyticWorld>(still, origin);
+    core::ImuDescription description;
+    description.name = "imu";
+    SimImu imu(description, world);
+    core::Bus bus;
+    auto queue = bus.subscribe("test", 10000);
+    EXPECT_EQ(imu.state(), DeviceState::Unconfigured);
+    EXPECT_FALSE(imu.start().isOk());  // start before configure is refused
+    ASSERT_TRUE(imu.configure(bus).isOk());
+    EXPECT_EQ(imu.state(), DeviceState::Configured);
+    ASSERT_TRUE(imu.start().isOk());
+    EXPECT_EQ(imu.state(), DeviceState::Running);
+    EXPECT_FALSE(imu.produceAt(origin).isOk());  // not while the thread owns the device
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    ASSERT_TRUE(imu.stop().isOk());
+    EXPECT_EQ(imu.state(), DeviceState::Configured);
+    const auto messages = drain(*queue);
+    ASSERT_GE(messages.size(), 2u);
+    for (const auto& m : messages) {
+        // Every stamp sits on origin + k * 5 ms, whatever the scheduling.
+        EXPECT_EQ((m.header().stamp - origin).count() % 5'000'000, 0);
+        EXPECT_GE(m.header().receiveTime, m.header().stamp);
+    }
+    EXPECT_EQ(imu.counters().at("samples"), messages.size());
 }
 
 TEST(SimImu, WalkingTurnsAtTheTrajectorysYawRate) {
@@ -122,8 +147,8 @@ TEST(SimCamera, DeliversTexturedBayerFramesWithCameraInfo) {
     description.intrinsics = {100, 100, 80, 64};
     description.distortion = {0, 0, 0, 0, 0};
     SimCamera camera(description, world);
-    const auto messages = runFor(camera, std::chrono::milliseconds(350));
-    ASSERT_GE(messages.size(), 4u);
+    const auto messages = sample(camera, world->origin(), std::chrono::milliseconds(100), 2);
+    ASSERT_EQ(messages.size(), 4u);
     const auto& image = *std::get<std::shared_ptr<const core::Image>>(messages[0].payload);
     EXPECT_EQ(messages[0].topic, "/camera/image_raw");
     EXPECT_EQ(image.encoding, "bayer_rggb8");

@@ -13,6 +13,9 @@
 
 namespace livgm::drivers {
 
+// The sample period of a device running at `rateHz`, rounded to the nanosecond.
+core::Duration periodOf(double rateHz);
+
 class PeriodicDevice : public Device {
 public:
     PeriodicDevice(std::string name, core::Duration period, core::Stamp gridOrigin);
@@ -24,10 +27,18 @@ public:
     core::Status stop() override;
     DeviceState state() const override { return state_.load(); }
 
+    // Produces the sample of `stamp` now, on the caller's thread, instead of waiting for its
+    // time: for replay and offline generation faster than real time, and for tests. The
+    // device must be configured and not running.
+    core::Status produceAt(core::Stamp stamp);
+
 protected:
     // Called on the device thread once per grid point, in real time. `stamp` is the sample's
     // measurement time on the rig clock; publish through bus().
     virtual void produce(core::Stamp stamp) = 0;
+    // How long after its stamp a sample is complete: a LiDAR scan is stamped at its first
+    // point but exists only once its last point is measured.
+    virtual core::Duration completionDelay() const { return core::Duration(0); }
     core::Bus& bus() { return *bus_; }
 
 private:
