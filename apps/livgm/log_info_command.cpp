@@ -23,9 +23,12 @@ std::string utc(int64_t ns) {
 
 std::string humanBytes(uint64_t bytes) {
     char text[32];
-    if (bytes >= 1u << 20) std::snprintf(text, sizeof(text), "%.1f MiB", bytes / 1048576.0);
-    else if (bytes >= 1u << 10) std::snprintf(text, sizeof(text), "%.1f KiB", bytes / 1024.0);
-    else std::snprintf(text, sizeof(text), "%llu B", static_cast<unsigned long long>(bytes));
+    if (bytes >= 1u << 20)
+        std::snprintf(text, sizeof(text), "%.1f MiB", bytes / 1048576.0);
+    else if (bytes >= 1u << 10)
+        std::snprintf(text, sizeof(text), "%.1f KiB", bytes / 1024.0);
+    else
+        std::snprintf(text, sizeof(text), "%llu B", static_cast<unsigned long long>(bytes));
     return text;
 }
 
@@ -39,46 +42,64 @@ std::string advice(recorder::FileHealth health) {
             return "the data above was read up to the damage; the rest of the file is not trusted";
         case recorder::FileHealth::NotMcap:
             return "pass a log_NNN.mcap file from a session folder";
-        default: return "";
+        default:
+            return "";
     }
 }
 
 void printText(const recorder::LogSummary& s) {
     const auto& scan = s.scan;
-    std::printf("%s: %s, %s", s.path.c_str(), humanBytes(scan.fileSize).c_str(), toString(scan.health));
-    if (!scan.profile.empty()) std::printf(", profile %s, written by %s", scan.profile.c_str(), scan.library.c_str());
-    std::printf("\n%-28s %-30s %8s %9s %-23s %-23s %11s %10s\n", "topic", "type", "messages", "rate Hz",
-                "first stamp (UTC)", "last stamp (UTC)", "largest gap", "bytes");
+    std::printf("%s: %s, %s", s.path.c_str(), humanBytes(scan.fileSize).c_str(),
+                toString(scan.health));
+    if (!scan.profile.empty())
+        std::printf(", profile %s, written by %s", scan.profile.c_str(), scan.library.c_str());
+    std::printf("\n%-28s %-30s %8s %9s %-23s %-23s %11s %10s\n", "topic", "type", "messages",
+                "rate Hz", "first stamp (UTC)", "last stamp (UTC)", "largest gap", "bytes");
     for (const auto& t : s.topics) {
         char gap[24];
         std::snprintf(gap, sizeof(gap), "%.3f s", t.largestGapNs * 1e-9);
-        std::printf("%-28s %-30s %8llu %9.2f %-23s %-23s %11s %10s\n", t.topic.c_str(), t.schema.c_str(),
-                    static_cast<unsigned long long>(t.messages), t.rateHz(),
-                    t.messages ? utc(t.firstStampNs).c_str() : "-", t.messages ? utc(t.lastStampNs).c_str() : "-",
-                    gap, humanBytes(t.bytes).c_str());
+        std::printf("%-28s %-30s %8llu %9.2f %-23s %-23s %11s %10s\n", t.topic.c_str(),
+                    t.schema.c_str(), static_cast<unsigned long long>(t.messages), t.rateHz(),
+                    t.messages ? utc(t.firstStampNs).c_str() : "-",
+                    t.messages ? utc(t.lastStampNs).c_str() : "-", gap,
+                    humanBytes(t.bytes).c_str());
     }
-    std::printf("%llu messages in %llu chunks\n", static_cast<unsigned long long>(scan.messageCount),
+    std::printf("%llu messages in %llu chunks\n",
+                static_cast<unsigned long long>(scan.messageCount),
                 static_cast<unsigned long long>(scan.chunkCount));
     std::printf("health: %s", toString(scan.health));
     if (!scan.detail.empty()) std::printf(": %s", scan.detail.c_str());
     std::printf("\n");
-    if (!s.statisticsMismatch.empty()) std::printf("summary mismatch: %s\n", s.statisticsMismatch.c_str());
+    if (!s.statisticsMismatch.empty())
+        std::printf("summary mismatch: %s\n", s.statisticsMismatch.c_str());
     if (const auto a = advice(scan.health); !a.empty()) std::printf("what to do: %s\n", a.c_str());
 }
 
 void printJson(const recorder::LogSummary& s) {
     core::JsonWriter j;
     j.beginObject();
-    j.field("path", s.path).field("file_bytes", s.scan.fileSize).field("health", toString(s.scan.health));
-    j.field("detail", s.scan.detail).field("profile", s.scan.profile).field("library", s.scan.library);
+    j.field("path", s.path)
+        .field("file_bytes", s.scan.fileSize)
+        .field("health", toString(s.scan.health));
+    j.field("detail", s.scan.detail)
+        .field("profile", s.scan.profile)
+        .field("library", s.scan.library);
     j.field("messages", s.scan.messageCount).field("chunks", s.scan.chunkCount);
-    j.field("readable_bytes", s.scan.readableBytes).field("has_summary", s.scan.statistics.has_value());
+    j.field("readable_bytes", s.scan.readableBytes)
+        .field("has_summary", s.scan.statistics.has_value());
     j.field("summary_mismatch", s.statisticsMismatch);
     j.key("topics").beginArray();
     for (const auto& t : s.topics) {
-        j.beginObject().field("topic", t.topic).field("type", t.schema).field("messages", t.messages);
-        j.field("rate_hz", t.rateHz()).field("first_stamp_ns", t.firstStampNs).field("last_stamp_ns", t.lastStampNs);
-        j.field("largest_gap_ns", t.largestGapNs).field("largest_gap_at_ns", t.largestGapAtNs).field("bytes", t.bytes);
+        j.beginObject()
+            .field("topic", t.topic)
+            .field("type", t.schema)
+            .field("messages", t.messages);
+        j.field("rate_hz", t.rateHz())
+            .field("first_stamp_ns", t.firstStampNs)
+            .field("last_stamp_ns", t.lastStampNs);
+        j.field("largest_gap_ns", t.largestGapNs)
+            .field("largest_gap_at_ns", t.largestGapAtNs)
+            .field("bytes", t.bytes);
         j.endObject();
     }
     j.endArray().endObject();
@@ -95,8 +116,9 @@ Command addLogInfoCommand(CLI::App& app) {
     auto options = std::make_shared<Options>();
     app.add_option("file", options->file, "The MCAP log (a session's log_NNN.mcap)")->required();
     app.add_flag("--json", options->json, "Print the summary as JSON");
-    app.footer("Exit code: 0 complete, 1 truncated or corrupt (what could be read is reported), "
-               "2 not an MCAP file or not readable.");
+    app.footer(
+        "Exit code: 0 complete, 1 truncated or corrupt (what could be read is reported), "
+        "2 not an MCAP file or not readable.");
     return [options] {
         const auto summary = recorder::summarizeLog(options->file);
         options->json ? printJson(summary) : printText(summary);
@@ -104,7 +126,8 @@ Command addLogInfoCommand(CLI::App& app) {
             std::cerr << "livgm log info: " << options->file << ": " << summary.scan.detail << "\n";
             return 2;
         }
-        const bool healthy = summary.scan.health == recorder::FileHealth::Complete && summary.statisticsMismatch.empty();
+        const bool healthy = summary.scan.health == recorder::FileHealth::Complete &&
+                             summary.statisticsMismatch.empty();
         return healthy ? 0 : 1;
     };
 }

@@ -64,11 +64,13 @@ std::string runDevices(Inputs& in, core::Bus& bus, const std::string& sessionDir
             return "error: " + device->name() + ": " + s.message();
         }
     }
-    spdlog::info("recording {} into {}{}", in.rig.name, sessionDir, in.duration.count() > 0 ? "" : " until Ctrl-C");
+    spdlog::info("recording {} into {}{}", in.rig.name, sessionDir,
+                 in.duration.count() > 0 ? "" : " until Ctrl-C");
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     const auto deadline = std::chrono::steady_clock::now() + in.duration;
-    while (!gStopSignal && (in.duration.count() == 0 || std::chrono::steady_clock::now() < deadline)) {
+    while (!gStopSignal &&
+           (in.duration.count() == 0 || std::chrono::steady_clock::now() < deadline)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return gStopSignal ? "signal " + std::to_string(gStopSignal) : "duration reached";
@@ -91,7 +93,8 @@ int record(const RecordOptions& options) {
     recorderOptions.path = dir.value() + "/" + recorder::logFileName(0);
     recorderOptions.mcap.compression = in.compression;
     recorderOptions.mcap.library = "livgm " LIVGM_VERSION;
-    auto recorder = recorder::Recorder::open(recorderOptions, bus.subscribe("recorder", options.queueCapacity));
+    auto recorder =
+        recorder::Recorder::open(recorderOptions, bus.subscribe("recorder", options.queueCapacity));
     if (!recorder.isOk()) {
         std::cerr << "livgm record: " << recorder.status().message() << "\n";
         return 1;
@@ -102,8 +105,8 @@ int record(const RecordOptions& options) {
     recorder::SessionReport report;
     for (auto& device : in.devices) {
         (void)device->stop();
-        report.devices.push_back({device->name(), drivers::toString(device->state()), device->counters(),
-                                  device->lastError()});
+        report.devices.push_back({device->name(), drivers::toString(device->state()),
+                                  device->counters(), device->lastError()});
     }
     bus.close();
     const core::Status written = recorder.value()->finish();
@@ -116,7 +119,8 @@ int record(const RecordOptions& options) {
     report.logFiles = {recorder::logFileName(0)};
     report.recorder = recorder.value()->counters();
     for (const auto& s : bus.subscriberCounters()) report.busDrops += s.dropped;
-    report.health = written.isOk() ? (report.busDrops ? "dropped messages" : "ok") : written.message();
+    report.health =
+        written.isOk() ? (report.busDrops ? "dropped messages" : "ok") : written.message();
     if (auto s = recorder::writeSessionJson(dir.value() + "/session.json", report); !s.isOk()) {
         spdlog::error("{}", s.message());
     }
@@ -141,8 +145,9 @@ Command addRecordCommand(CLI::App& app) {
     app.add_option("--out", options->out, "Folder for session folders")->capture_default_str();
     app.add_option("--compression", options->compression, "Chunk compression: zstd, lz4 or none")
         ->capture_default_str();
-    app.footer("The session goes to <out>/<YYYYmmdd-HHMMSS>-<rig>/ with rig.yaml, log_000.mcap and "
-               "session.json; the path of the log is printed on stdout when it is closed.");
+    app.footer(
+        "The session goes to <out>/<YYYYmmdd-HHMMSS>-<rig>/ with rig.yaml, log_000.mcap and "
+        "session.json; the path of the log is printed on stdout when it is closed.");
     return [options] { return record(*options); };
 }
 

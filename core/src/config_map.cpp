@@ -54,8 +54,8 @@ ConfigMap ConfigMap::loadString(const std::string& text, const std::string& name
     try {
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-        throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                          e.msg);
+        throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) +
+                          ": not valid YAML: " + e.msg);
     }
     if (!root.IsDefined() || root.IsNull()) throw ConfigError(name + ": the file is empty");
     return ConfigMap(root, name, "");
@@ -120,8 +120,8 @@ double ConfigMap::toNumber(const std::string& key, const YAML::Node& value, doub
     double number = 0;
     if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) ||
         !std::isfinite(number)) {
-        fail(key, "expected a number, found '" + (value.IsScalar() ? value.Scalar() : "a list") +
-                      "'");
+        fail(key,
+             "expected a number, found '" + (value.IsScalar() ? value.Scalar() : "a list") + "'");
     }
     if (number < min || number > max) {
         fail(key, formatNumber(number) + " is out of range [" + formatNumber(min) + ", " +
@@ -134,8 +134,7 @@ double ConfigMap::requiredNumber(const std::string& key, double min, double max)
     return toNumber(key, valueOf(key), min, max);
 }
 
-double ConfigMap::optionalNumber(const std::string& key, double min, double max,
-                                 double fallback) {
+double ConfigMap::optionalNumber(const std::string& key, double min, double max, double fallback) {
     used_.insert(key);
     return has(key) ? requiredNumber(key, min, max) : fallback;
 }

@@ -35,7 +35,8 @@ LidarDescription readLidar(ConfigMap map) {
     lidar.driver = map.requiredChoice("driver", kDrivers);
     lidar.topicPrefix = map.optionalString("topic_prefix", lidar.topicPrefix);
     lidar.frameId = map.optionalString("frame_id", lidar.frameId);
-    lidar.pointsPerSecond = map.optionalNumber("points_per_second", 1000, 2e6, lidar.pointsPerSecond);
+    lidar.pointsPerSecond =
+        map.optionalNumber("points_per_second", 1000, 2e6, lidar.pointsPerSecond);
     lidar.scanPeriod = millisecondsKey(map, "scan_period_ms", 10, 1000, 100);
     lidar.rangeNoiseM = map.optionalNumber("range_noise_m", 0, 1, lidar.rangeNoiseM);
     lidar.maxRangeM = map.optionalNumber("max_range_m", 1, 1000, lidar.maxRangeM);
@@ -67,8 +68,8 @@ CameraDescription readCamera(ConfigMap map) {
     camera.width = static_cast<uint32_t>(map.requiredInteger("width", 16, 8192));
     camera.height = static_cast<uint32_t>(map.requiredInteger("height", 16, 8192));
     camera.rateHz = map.optionalNumber("rate_hz", 0.1, 500, camera.rateHz);
-    camera.encoding = map.optionalChoice("encoding", {"bayer_rggb8", "mono8", "rgb8"},
-                                         camera.encoding);
+    camera.encoding =
+        map.optionalChoice("encoding", {"bayer_rggb8", "mono8", "rgb8"}, camera.encoding);
     const auto k = map.requiredNumbers("intrinsics", 4, 0, 1e5);
     for (int i = 0; i < 4; ++i) camera.intrinsics[i] = k[i];
     if (k[0] <= 0 || k[1] <= 0) map.fail("intrinsics", "fx and fy must be positive");
@@ -111,9 +112,12 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
         root.fail("", "the rig has no devices; add entries under lidars:, imus: or cameras:");
     }
     const bool simulated = [&] {
-        for (const auto& l : rig.lidars) if (l.driver == "sim") return true;
-        for (const auto& i : rig.imus) if (i.driver == "sim") return true;
-        for (const auto& c : rig.cameras) if (c.driver == "sim") return true;
+        for (const auto& l : rig.lidars)
+            if (l.driver == "sim") return true;
+        for (const auto& i : rig.imus)
+            if (i.driver == "sim") return true;
+        for (const auto& c : rig.cameras)
+            if (c.driver == "sim") return true;
         return false;
     }();
     if (simulated && !rig.hasWorld) {

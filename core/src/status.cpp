@@ -5,14 +5,22 @@ namespace livgm::core {
 
 const char* toString(StatusCode code) {
     switch (code) {
-        case StatusCode::Ok: return "ok";
-        case StatusCode::InvalidInput: return "invalid input";
-        case StatusCode::NotFound: return "not found";
-        case StatusCode::IoError: return "I/O error";
-        case StatusCode::Corrupt: return "corrupt";
-        case StatusCode::Truncated: return "truncated";
-        case StatusCode::Unavailable: return "unavailable";
-        case StatusCode::Internal: return "internal error";
+        case StatusCode::Ok:
+            return "ok";
+        case StatusCode::InvalidInput:
+            return "invalid input";
+        case StatusCode::NotFound:
+            return "not found";
+        case StatusCode::IoError:
+            return "I/O error";
+        case StatusCode::Corrupt:
+            return "corrupt";
+        case StatusCode::Truncated:
+            return "truncated";
+        case StatusCode::Unavailable:
+            return "unavailable";
+        case StatusCode::Internal:
+            return "internal error";
     }
     return "unknown";
 }

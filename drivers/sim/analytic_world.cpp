@@ -35,7 +35,8 @@ const Sphere kBall{{1.5, 4.5, 1.0}, 0.4, {0.8, 0.25, 0.25}};
 
 // A hash of two integers into [0, 1): repeatable centimetre-scale grain.
 double grain(int64_t a, int64_t b) {
-    uint64_t h = static_cast<uint64_t>(a) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(b) * 0xC2B2AE3D27D4EB4Full;
+    uint64_t h = static_cast<uint64_t>(a) * 0x9E3779B97F4A7C15ull ^
+                 static_cast<uint64_t>(b) * 0xC2B2AE3D27D4EB4Full;
     h ^= h >> 31;
     h *= 0xBF58476D1CE4E5B9ull;
     h ^= h >> 29;
@@ -46,10 +47,14 @@ double grain(int64_t a, int64_t b) {
 // have gradients at every scale a photometric optimiser looks at.
 double texture(double u, double v) {
     const double waves = 0.2 * std::sin(2 * M_PI * u / 0.37) * std::cos(2 * M_PI * v / 0.29);
-    const double checker = ((static_cast<int64_t>(std::floor(u / 0.25)) +
-                             static_cast<int64_t>(std::floor(v / 0.25))) & 1) ? 0.12 : -0.12;
+    const double checker =
+        ((static_cast<int64_t>(std::floor(u / 0.25)) + static_cast<int64_t>(std::floor(v / 0.25))) &
+         1)
+            ? 0.12
+            : -0.12;
     const double fine = 0.16 * (grain(static_cast<int64_t>(std::floor(u / 0.02)),
-                                      static_cast<int64_t>(std::floor(v / 0.02))) - 0.5);
+                                      static_cast<int64_t>(std::floor(v / 0.02))) -
+                                0.5);
     return std::clamp(0.5 + waves + checker + fine, 0.05, 1.0);
 }
 
@@ -67,8 +72,10 @@ std::pair<double, double> faceCoordinates(const Eigen::Vector3d& p, int axis) {
 
 // Slab test: the entry distance into a box from outside and the axis of the face hit.
 std::optional<std::pair<double, int>> enterBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                                               const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    double tNear = -std::numeric_limits<double>::infinity(), tFar = std::numeric_limits<double>::infinity();
+                                               const Eigen::Vector3d& lo,
+                                               const Eigen::Vector3d& hi) {
+    double tNear = -std::numeric_limits<double>::infinity(),
+           tFar = std::numeric_limits<double>::infinity();
     int axis = 0;
     for (int i = 0; i < 3; ++i) {
         if (std::abs(d[i]) < 1e-12) {
@@ -92,7 +99,8 @@ Eigen::Isometry3d toIsometry(const core::Extrinsic& e) {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() = (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) *
                   Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                  Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
     t.translation() = Eigen::Vector3d(e.translation[0], e.translation[1], e.translation[2]);
     return t;
 }
@@ -111,14 +119,16 @@ RigPose AnalyticWorld::poseAtSeconds(double t) const {
     const double a = omega * t;
     const double gait = 2 * M_PI * 1.8 * t;
     const Eigen::Vector3d lateral(std::cos(a), std::sin(a), 0);
-    const Eigen::Vector3d position = centre + radius * lateral + 0.02 * std::sin(gait / 2) * lateral +
+    const Eigen::Vector3d position = centre + radius * lateral +
+                                     0.02 * std::sin(gait / 2) * lateral +
                                      Eigen::Vector3d(0, 0, 0.015 * std::sin(gait));
     const double yaw = a + M_PI / 2 + 0.05 * std::sin(gait / 2);
     const double pitch = 0.04 * std::sin(gait + 0.3);
     const double roll = 0.03 * std::sin(gait / 2 + 0.7);
     const Eigen::Matrix3d orientation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                                          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                                         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                                         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                            .toRotationMatrix();
     return {position, orientation};
 }
 
@@ -131,13 +141,17 @@ BodyMotion AnalyticWorld::motionAt(core::Stamp stamp) const {
     // noise of any IMU model while staying clear of rounding.
     const double t = core::toSeconds(stamp - origin_);
     const double h = 1e-3;
-    const RigPose before = poseAtSeconds(t - h), now = poseAtSeconds(t), after = poseAtSeconds(t + h);
-    const Eigen::Vector3d acceleration = (after.position - 2 * now.position + before.position) / (h * h);
+    const RigPose before = poseAtSeconds(t - h), now = poseAtSeconds(t),
+                  after = poseAtSeconds(t + h);
+    const Eigen::Vector3d acceleration =
+        (after.position - 2 * now.position + before.position) / (h * h);
     const Eigen::Matrix3d dR = before.orientation.transpose() * after.orientation;
     const Eigen::AngleAxisd delta(dR);
     BodyMotion motion;
-    motion.angularVelocity = now.orientation.transpose() * before.orientation * (delta.axis() * delta.angle() / (2 * h));
-    motion.specificForce = now.orientation.transpose() * (acceleration + Eigen::Vector3d(0, 0, kGravity));
+    motion.angularVelocity =
+        now.orientation.transpose() * before.orientation * (delta.axis() * delta.angle() / (2 * h));
+    motion.specificForce =
+        now.orientation.transpose() * (acceleration + Eigen::Vector3d(0, 0, kGravity));
     return motion;
 }
 
@@ -155,7 +169,8 @@ std::optional<SurfaceHit> AnalyticWorld::raycast(const Eigen::Vector3d& o, const
         const double range = ((d[i] > 0 ? kRoomMax[i] : kRoomMin[i]) - o[i]) / d[i];
         consider(range, [&] {
             const auto [u, v] = faceCoordinates(o + range * d, i);
-            const Eigen::Vector3d tint = i == 2 ? (d[i] < 0 ? Eigen::Vector3d(0.6, 0.5, 0.4) : Eigen::Vector3d(0.9, 0.9, 0.9))
+            const Eigen::Vector3d tint = i == 2 ? (d[i] < 0 ? Eigen::Vector3d(0.6, 0.5, 0.4)
+                                                            : Eigen::Vector3d(0.9, 0.9, 0.9))
                                                 : Eigen::Vector3d(0.85, 0.8, 0.7);
             return shade(range, u, v, tint);
         });
@@ -170,7 +185,8 @@ std::optional<SurfaceHit> AnalyticWorld::raycast(const Eigen::Vector3d& o, const
     }
     {  // pillar: solve |(o + t d)_xy - c|² = r² for the nearer root
         const Eigen::Vector2d oc = o.head<2>() - kPillar.centre, dxy = d.head<2>();
-        const double a = dxy.squaredNorm(), b = 2 * oc.dot(dxy), c = oc.squaredNorm() - kPillar.radius * kPillar.radius;
+        const double a = dxy.squaredNorm(), b = 2 * oc.dot(dxy),
+                     c = oc.squaredNorm() - kPillar.radius * kPillar.radius;
         const double disc = b * b - 4 * a * c;
         if (a > 1e-12 && disc >= 0) {
             const double range = (-b - std::sqrt(disc)) / (2 * a);
@@ -178,7 +194,8 @@ std::optional<SurfaceHit> AnalyticWorld::raycast(const Eigen::Vector3d& o, const
             if (z >= kPillar.zMin && z <= kPillar.zMax) {
                 consider(range, [&] {
                     const Eigen::Vector3d p = o + range * d;
-                    const double angle = std::atan2(p.y() - kPillar.centre.y(), p.x() - kPillar.centre.x());
+                    const double angle =
+                        std::atan2(p.y() - kPillar.centre.y(), p.x() - kPillar.centre.x());
                     return shade(range, angle * kPillar.radius, p.z(), kPillar.tint);
                 });
             }
@@ -192,7 +209,8 @@ std::optional<SurfaceHit> AnalyticWorld::raycast(const Eigen::Vector3d& o, const
             const double range = -b - std::sqrt(disc);
             consider(range, [&] {
                 const Eigen::Vector3d n = (o + range * d - kBall.centre) / kBall.radius;
-                return shade(range, std::atan2(n.y(), n.x()) * kBall.radius, std::asin(n.z()) * kBall.radius, kBall.tint);
+                return shade(range, std::atan2(n.y(), n.x()) * kBall.radius,
+                             std::asin(n.z()) * kBall.radius, kBall.tint);
             });
         }
     }

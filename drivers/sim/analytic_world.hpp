@@ -25,13 +25,13 @@ struct BodyMotion {
 
 struct SurfaceHit {
     double range = 0;
-    Eigen::Vector3d rgb;  // albedo 0..1, with texture detail at the centimetre scale
+    Eigen::Vector3d rgb;      // albedo 0..1, with texture detail at the centimetre scale
     double reflectivity = 0;  // 0..1
 };
 
 // Thread-safe: const after construction.
 class AnalyticWorld {
-public:
+  public:
     // `origin` is the rig time at which the trajectory starts.
     AnalyticWorld(const core::WorldDescription& description, core::Stamp origin);
 
@@ -43,7 +43,7 @@ public:
     std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& direction,
                                       double maxRange) const;
 
-private:
+  private:
     RigPose poseAtSeconds(double t) const;
 
     core::WorldDescription description_;

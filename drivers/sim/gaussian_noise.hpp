@@ -8,11 +8,11 @@
 namespace livgm::drivers::sim {
 
 class GaussianNoise {
-public:
+  public:
     explicit GaussianNoise(uint64_t seed) : random_(seed) {}
     double operator()(double sigma) { return sigma > 0 ? sigma * unit_(random_) : 0.0; }
 
-private:
+  private:
     std::mt19937_64 random_;
     std::normal_distribution<double> unit_{0.0, 1.0};
 };

@@ -24,7 +24,8 @@ Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<do
 
 }  // namespace
 
-SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const AnalyticWorld> world)
+SimCamera::SimCamera(const core::CameraDescription& description,
+                     std::shared_ptr<const AnalyticWorld> world)
     : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),
@@ -33,7 +34,8 @@ SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr
     rays_.reserve(static_cast<size_t>(description_.width) * description_.height);
     for (uint32_t v = 0; v < description_.height; ++v) {
         for (uint32_t u = 0; u < description_.width; ++u) {
-            const Eigen::Vector2d n = undistort({(u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy}, description_.distortion);
+            const Eigen::Vector2d n =
+                undistort({(u + 0.5 - cx) / fx, (v + 0.5 - cy) / fy}, description_.distortion);
             // Optical frame (z forward, x right, y down) to the camera body frame (x forward,
             // y left, z up), so a zero extrinsic looks where the rig walks.
             rays_.push_back(Eigen::Vector3d(1, -n.x(), -n.y()).normalized());
@@ -73,7 +75,9 @@ void SimCamera::produce(core::Stamp stamp) {
     image->encoding = description_.encoding;
     image->step = w * channels;
     image->data.resize(static_cast<size_t>(image->step) * h);
-    const auto toByte = [](double v) { return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0)); };
+    const auto toByte = [](double v) {
+        return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
+    };
     for (uint32_t v = 0; v < h; ++v) {
         for (uint32_t u = 0; u < w; ++u) {
             const auto hit = world_->raycast(from, rotation * rays_[v * w + u], 1e3);

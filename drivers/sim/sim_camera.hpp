@@ -13,13 +13,16 @@
 namespace livgm::drivers::sim {
 
 class SimCamera final : public PeriodicDevice {
-public:
-    SimCamera(const core::CameraDescription& description, std::shared_ptr<const AnalyticWorld> world);
-    std::map<std::string, uint64_t> counters() const override { return {{"frames", frames_.load()}}; }
+  public:
+    SimCamera(const core::CameraDescription& description,
+              std::shared_ptr<const AnalyticWorld> world);
+    std::map<std::string, uint64_t> counters() const override {
+        return {{"frames", frames_.load()}};
+    }
 
     core::CameraInfo cameraInfo() const;
 
-private:
+  private:
     void produce(core::Stamp stamp) override;
 
     core::CameraDescription description_;

@@ -12,11 +12,13 @@
 namespace livgm::drivers::sim {
 
 class SimImu final : public PeriodicDevice {
-public:
+  public:
     SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world);
-    std::map<std::string, uint64_t> counters() const override { return {{"samples", samples_.load()}}; }
+    std::map<std::string, uint64_t> counters() const override {
+        return {{"samples", samples_.load()}};
+    }
 
-private:
+  private:
     void produce(core::Stamp stamp) override;
 
     core::ImuDescription description_;

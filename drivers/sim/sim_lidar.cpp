@@ -5,7 +5,8 @@
 
 namespace livgm::drivers::sim {
 
-SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const AnalyticWorld> world)
+SimLidar::SimLidar(const core::LidarDescription& description,
+                   std::shared_ptr<const AnalyticWorld> world)
     : PeriodicDevice(description.name, description.scanPeriod, world->origin()),
       description_(description),
       world_(std::move(world)),
@@ -23,8 +24,8 @@ Eigen::Vector3d SimLidar::patternDirection(uint64_t n, double pointsPerSecond, i
     const double r = std::cos(kPetals * phi);
     const double azimuth = kHalfWidth * r * std::cos(phi);
     const double elevation = kHalfHeight * r * std::sin(phi);
-    return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                           std::sin(elevation));
+    return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
+                           std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
 }
 
 void SimLidar::produce(core::Stamp stamp) {
@@ -32,16 +33,18 @@ void SimLidar::produce(core::Stamp stamp) {
     cloud->header.stamp = stamp;
     cloud->header.frameId = description_.frameId;
     const double spacingNs = 1e9 / description_.pointsPerSecond;
-    const auto count = static_cast<uint64_t>(std::llround(core::toSeconds(description_.scanPeriod) *
-                                                          description_.pointsPerSecond));
+    const auto count = static_cast<uint64_t>(
+        std::llround(core::toSeconds(description_.scanPeriod) * description_.pointsPerSecond));
     cloud->points.reserve(count);
     for (uint64_t i = 0; i < count; ++i, ++pointIndex_) {
         const auto offset = static_cast<uint32_t>(std::llround(static_cast<double>(i) * spacingNs));
         // Each point sees the world from where the rig is at that point's own time.
         const RigPose pose = world_->poseAt(stamp + core::Duration(offset));
         int laser = 0;
-        const Eigen::Vector3d dirSensor = patternDirection(pointIndex_, description_.pointsPerSecond, laser);
-        const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor_.translation();
+        const Eigen::Vector3d dirSensor =
+            patternDirection(pointIndex_, description_.pointsPerSecond, laser);
+        const Eigen::Vector3d from =
+            pose.position + pose.orientation * bodyFromSensor_.translation();
         const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor_.linear() * dirSensor;
         const auto hit = world_->raycast(from, dirWorld, description_.maxRangeM);
         if (!hit) continue;  // no return: the Avia reports nothing either

@@ -13,7 +13,7 @@
 namespace livgm::drivers::sim {
 
 class SimLidar final : public PeriodicDevice {
-public:
+  public:
     SimLidar(const core::LidarDescription& description, std::shared_ptr<const AnalyticWorld> world);
 
     std::map<std::string, uint64_t> counters() const override;
@@ -21,7 +21,7 @@ public:
     // Unit direction of the n-th point of the pattern in the sensor frame (x forward).
     static Eigen::Vector3d patternDirection(uint64_t n, double pointsPerSecond, int& laser);
 
-private:
+  private:
     void produce(core::Stamp stamp) override;
     core::Duration completionDelay() const override { return description_.scanPeriod; }
 

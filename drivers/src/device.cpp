@@ -5,10 +5,14 @@ namespace livgm::drivers {
 
 const char* toString(DeviceState state) {
     switch (state) {
-        case DeviceState::Unconfigured: return "unconfigured";
-        case DeviceState::Configured: return "configured";
-        case DeviceState::Running: return "running";
-        case DeviceState::Error: return "error";
+        case DeviceState::Unconfigured:
+            return "unconfigured";
+        case DeviceState::Configured:
+            return "configured";
+        case DeviceState::Running:
+            return "running";
+        case DeviceState::Error:
+            return "error";
     }
     return "unknown";
 }

@@ -15,8 +15,9 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::Rig
     if (rig.hasWorld) world = std::make_shared<sim::AnalyticWorld>(rig.world, core::rigNow());
     const auto needWorld = [&](const std::string& name) -> core::Status {
         if (world) return core::Status::ok();
-        return core::Status(core::StatusCode::InvalidInput,
-                            rig.sourceFile + ": device '" + name + "' is simulated but the rig has no world");
+        return core::Status(
+            core::StatusCode::InvalidInput,
+            rig.sourceFile + ": device '" + name + "' is simulated but the rig has no world");
     };
     for (const auto& d : rig.lidars) {
         if (auto s = needWorld(d.name); !s.isOk()) return s;

@@ -38,7 +38,8 @@ Status PeriodicDevice::start() {
 
 Status PeriodicDevice::produceAt(core::Stamp stamp) {
     if (state_ != DeviceState::Configured) {
-        return Status(StatusCode::Internal, name_ + ": produceAt needs a configured, stopped device");
+        return Status(StatusCode::Internal,
+                      name_ + ": produceAt needs a configured, stopped device");
     }
     produce(stamp);
     return Status::ok();

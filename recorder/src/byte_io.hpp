@@ -12,13 +12,14 @@
 namespace livgm::recorder {
 
 class ByteWriter {
-public:
+  public:
     explicit ByteWriter(std::vector<uint8_t>& out) : out_(out) {}
 
     template <typename T>
     void put(T value) {
         static_assert(std::is_integral_v<T>);
-        for (size_t i = 0; i < sizeof(T); ++i) out_.push_back(static_cast<uint8_t>(value >> (8 * i)));
+        for (size_t i = 0; i < sizeof(T); ++i)
+            out_.push_back(static_cast<uint8_t>(value >> (8 * i)));
     }
     void bytes(std::span<const uint8_t> data) { out_.insert(out_.end(), data.begin(), data.end()); }
     void string(const std::string& s) {
@@ -43,17 +44,18 @@ public:
     }
     void patchLength(size_t bodyStart) {
         const auto length = static_cast<uint32_t>(out_.size() - bodyStart);
-        for (size_t i = 0; i < 4; ++i) out_[bodyStart - 4 + i] = static_cast<uint8_t>(length >> (8 * i));
+        for (size_t i = 0; i < 4; ++i)
+            out_[bodyStart - 4 + i] = static_cast<uint8_t>(length >> (8 * i));
     }
 
-private:
+  private:
     std::vector<uint8_t>& out_;
 };
 
 // Every read checks the remaining length; after a failed read ok() is false and all further
 // reads return zeros, so parsers check once at the end.
 class ByteReader {
-public:
+  public:
     explicit ByteReader(std::span<const uint8_t> data) : data_(data) {}
 
     template <typename T>
@@ -61,7 +63,8 @@ public:
         static_assert(std::is_integral_v<T>);
         if (!take(sizeof(T))) return T{};
         T value{};
-        for (size_t i = 0; i < sizeof(T); ++i) value |= static_cast<T>(static_cast<T>(data_[pos_ - sizeof(T) + i]) << (8 * i));
+        for (size_t i = 0; i < sizeof(T); ++i)
+            value |= static_cast<T>(static_cast<T>(data_[pos_ - sizeof(T) + i]) << (8 * i));
         return value;
     }
     std::span<const uint8_t> bytes(uint64_t n) {
@@ -100,7 +103,7 @@ public:
     size_t remaining() const { return data_.size() - pos_; }
     size_t position() const { return pos_; }
 
-private:
+  private:
     bool take(uint64_t n) {
         if (!ok_ || n > remaining()) {
             ok_ = false;

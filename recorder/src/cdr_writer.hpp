@@ -12,7 +12,7 @@
 namespace livgm::recorder {
 
 class CdrWriter {
-public:
+  public:
     explicit CdrWriter(size_t reserve = 64) {
         out_.reserve(reserve + 4);
         out_ = {0x00, 0x01, 0x00, 0x00};  // CDR_LE, no options
@@ -48,7 +48,7 @@ public:
 
     std::vector<uint8_t> take() { return std::move(out_); }
 
-private:
+  private:
     void align(size_t n) {
         while ((out_.size() - 4) % n != 0) out_.push_back(0);
     }

@@ -12,18 +12,25 @@ using core::StatusCode;
 
 const char* compressionName(Compression compression) {
     switch (compression) {
-        case Compression::None: return "";
-        case Compression::Zstd: return "zstd";
-        case Compression::Lz4: return "lz4";
+        case Compression::None:
+            return "";
+        case Compression::Zstd:
+            return "zstd";
+        case Compression::Lz4:
+            return "lz4";
     }
     return "";
 }
 
 bool compressionFromName(const std::string& name, Compression& out) {
-    if (name.empty() || name == "none") out = Compression::None;
-    else if (name == "zstd") out = Compression::Zstd;
-    else if (name == "lz4") out = Compression::Lz4;
-    else return false;
+    if (name.empty() || name == "none")
+        out = Compression::None;
+    else if (name == "zstd")
+        out = Compression::Zstd;
+    else if (name == "lz4")
+        out = Compression::Lz4;
+    else
+        return false;
     return true;
 }
 
@@ -36,10 +43,11 @@ Result<std::vector<uint8_t>> compress(Compression compression, std::span<const u
             return out;
         case Compression::Zstd: {
             out.resize(ZSTD_compressBound(data.size()));
-            const size_t n = ZSTD_compress(out.data(), out.size(), data.data(), data.size(), zstdLevel);
+            const size_t n =
+                ZSTD_compress(out.data(), out.size(), data.data(), data.size(), zstdLevel);
             if (ZSTD_isError(n)) {
-                return Status(StatusCode::Internal, std::string("zstd compression failed: ") +
-                                                        ZSTD_getErrorName(n));
+                return Status(StatusCode::Internal,
+                              std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
             }
             out.resize(n);
             return out;
@@ -48,10 +56,11 @@ Result<std::vector<uint8_t>> compress(Compression compression, std::span<const u
             LZ4F_preferences_t prefs{};
             prefs.frameInfo.contentSize = data.size();  // lets readers size their buffer
             out.resize(LZ4F_compressFrameBound(data.size(), &prefs));
-            const size_t n = LZ4F_compressFrame(out.data(), out.size(), data.data(), data.size(), &prefs);
+            const size_t n =
+                LZ4F_compressFrame(out.data(), out.size(), data.data(), data.size(), &prefs);
             if (LZ4F_isError(n)) {
-                return Status(StatusCode::Internal, std::string("lz4 compression failed: ") +
-                                                        LZ4F_getErrorName(n));
+                return Status(StatusCode::Internal,
+                              std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
             }
             out.resize(n);
             return out;
@@ -78,8 +87,8 @@ Result<std::vector<uint8_t>> decompressLz4Frame(std::span<const uint8_t> data, u
                                &inSize, nullptr);
         if (LZ4F_isError(hint)) {
             LZ4F_freeDecompressionContext(context);
-            return Status(StatusCode::Corrupt, std::string("lz4 chunk does not decompress: ") +
-                                                   LZ4F_getErrorName(hint));
+            return Status(StatusCode::Corrupt,
+                          std::string("lz4 chunk does not decompress: ") + LZ4F_getErrorName(hint));
         }
         produced += outSize;
         consumed += inSize;
@@ -88,7 +97,8 @@ Result<std::vector<uint8_t>> decompressLz4Frame(std::span<const uint8_t> data, u
     LZ4F_freeDecompressionContext(context);
     if (hint != 0 || produced != size) {
         return Status(StatusCode::Corrupt, "lz4 chunk decompresses to " + std::to_string(produced) +
-                                               " bytes, the chunk header says " + std::to_string(size));
+                                               " bytes, the chunk header says " +
+                                               std::to_string(size));
     }
     return out;
 }
@@ -105,7 +115,8 @@ Result<std::vector<uint8_t>> decompress(const std::string& name, std::span<const
     }
     if (name.empty()) {
         if (data.size() != uncompressedSize) {
-            return Status(StatusCode::Corrupt, "uncompressed chunk length does not match its header");
+            return Status(StatusCode::Corrupt,
+                          "uncompressed chunk length does not match its header");
         }
         return std::vector<uint8_t>(data.begin(), data.end());
     }
@@ -113,14 +124,16 @@ Result<std::vector<uint8_t>> decompress(const std::string& name, std::span<const
         std::vector<uint8_t> out(uncompressedSize);
         const size_t n = ZSTD_decompress(out.data(), out.size(), data.data(), data.size());
         if (ZSTD_isError(n) || n != uncompressedSize) {
-            return Status(StatusCode::Corrupt, std::string("zstd chunk does not decompress: ") +
-                                                   (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "wrong size"));
+            return Status(StatusCode::Corrupt,
+                          std::string("zstd chunk does not decompress: ") +
+                              (ZSTD_isError(n) ? ZSTD_getErrorName(n) : "wrong size"));
         }
         return out;
     }
     if (name == "lz4") return decompressLz4Frame(data, uncompressedSize);
-    return Status(StatusCode::Corrupt, "chunk uses compression '" + name +
-                                           "', which this reader does not know (zstd, lz4 or none)");
+    return Status(StatusCode::Corrupt,
+                  "chunk uses compression '" + name +
+                      "', which this reader does not know (zstd, lz4 or none)");
 }
 
 }  // namespace livgm::recorder

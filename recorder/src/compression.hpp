@@ -12,8 +12,8 @@
 
 namespace livgm::recorder {
 
-core::Result<std::vector<uint8_t>> compress(Compression compression,
-                                            std::span<const uint8_t> data, int zstdLevel);
+core::Result<std::vector<uint8_t>> compress(Compression compression, std::span<const uint8_t> data,
+                                            int zstdLevel);
 
 // `name` as stored in the Chunk record; the output must be exactly `uncompressedSize` bytes.
 core::Result<std::vector<uint8_t>> decompress(const std::string& name,

@@ -7,7 +7,8 @@ namespace livgm::recorder {
 
 double TopicSummary::rateHz() const {
     if (messages < 2 || lastStampNs <= firstStampNs) return 0;
-    return static_cast<double>(messages - 1) * 1e9 / static_cast<double>(lastStampNs - firstStampNs);
+    return static_cast<double>(messages - 1) * 1e9 /
+           static_cast<double>(lastStampNs - firstStampNs);
 }
 
 LogSummary summarizeLog(const std::string& path) {
@@ -43,14 +44,15 @@ LogSummary summarizeLog(const std::string& path) {
     if (summary.scan.statistics) {
         const auto& stats = *summary.scan.statistics;
         if (stats.messageCount != summary.scan.messageCount) {
-            summary.statisticsMismatch = "the summary counts " + std::to_string(stats.messageCount) +
-                                         " messages, the file holds " +
-                                         std::to_string(summary.scan.messageCount);
+            summary.statisticsMismatch =
+                "the summary counts " + std::to_string(stats.messageCount) +
+                " messages, the file holds " + std::to_string(summary.scan.messageCount);
         }
         for (const auto& [channel, count] : stats.channelMessageCounts) {
             if (counted[channel] != count && summary.statisticsMismatch.empty()) {
-                summary.statisticsMismatch = "channel " + std::to_string(channel) + ": the summary counts " +
-                                             std::to_string(count) + " messages, the file holds " +
+                summary.statisticsMismatch = "channel " + std::to_string(channel) +
+                                             ": the summary counts " + std::to_string(count) +
+                                             " messages, the file holds " +
                                              std::to_string(counted[channel]);
             }
         }

@@ -18,17 +18,18 @@ namespace livgm::recorder {
 namespace {
 
 const char* opcodeName(uint8_t op) {
-    static const char* kNames[] = {"invalid",      "Header",        "Footer",      "Schema",
-                                   "Channel",      "Message",       "Chunk",       "Message Index",
-                                   "Chunk Index",  "Attachment",    "Attachment Index",
-                                   "Statistics",   "Metadata",      "Metadata Index",
-                                   "Summary Offset", "Data End"};
+    static const char* kNames[] = {
+        "invalid",          "Header",     "Footer",        "Schema",         "Channel",
+        "Message",          "Chunk",      "Message Index", "Chunk Index",    "Attachment",
+        "Attachment Index", "Statistics", "Metadata",      "Metadata Index", "Summary Offset",
+        "Data End"};
     return op < sizeof(kNames) / sizeof(kNames[0]) ? kNames[op] : "unknown";
 }
 
 class FileReader {
-public:
-    explicit FileReader(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {}
+  public:
+    explicit FileReader(const std::string& path)
+        : fd_(::open(path.c_str(), O_RDONLY | O_CLOEXEC)) {}
     ~FileReader() {
         if (fd_ >= 0) ::close(fd_);
     }
@@ -41,7 +42,8 @@ public:
         out.resize(n);
         uint64_t done = 0;
         while (done < n) {
-            const ssize_t r = ::pread(fd_, out.data() + done, n - done, static_cast<off_t>(offset + done));
+            const ssize_t r =
+                ::pread(fd_, out.data() + done, n - done, static_cast<off_t>(offset + done));
             if (r < 0 && errno == EINTR) continue;
             if (r <= 0) return false;
             done += static_cast<uint64_t>(r);
@@ -49,14 +51,14 @@ public:
         return true;
     }
 
-private:
+  private:
     int fd_;
 };
 
 // Walks the records of a file and of its chunks, feeding the callbacks once per schema and
 // channel id however often they are repeated.
 class Scanner {
-public:
+  public:
     Scanner(const ScanCallbacks& callbacks, ScanReport& report) : cb_(callbacks), report_(report) {}
 
     // Returns false with the report filled in when the record is malformed.
@@ -95,18 +97,22 @@ public:
                 m.data = r.rest();
                 if (!r.ok()) break;
                 if (!channels_.count(m.channelId)) {
-                    return corrupt(at, "a message refers to channel " + std::to_string(m.channelId) +
+                    return corrupt(at, "a message refers to channel " +
+                                           std::to_string(m.channelId) +
                                            ", which no Channel record defines");
                 }
                 ++report_.messageCount;
                 if (cb_.onMessage) cb_.onMessage(m);
                 break;
             }
-            case Opcode::Chunk: return chunk(r, at);
-            default: break;  // indexes, attachments, metadata: not needed for a linear read
+            case Opcode::Chunk:
+                return chunk(r, at);
+            default:
+                break;  // indexes, attachments, metadata: not needed for a linear read
         }
         if (!r.ok()) {
-            return corrupt(at, std::string(opcodeName(opcode)) + " record is shorter than its fields");
+            return corrupt(at,
+                           std::string(opcodeName(opcode)) + " record is shorter than its fields");
         }
         return true;
     }
@@ -117,7 +123,7 @@ public:
         return false;
     }
 
-private:
+  private:
     bool chunk(ByteReader& r, uint64_t at) {
         r.get<uint64_t>();  // message start and end time: the messages carry their own
         r.get<uint64_t>();
@@ -127,7 +133,9 @@ private:
         const auto records = r.bytes(r.get<uint64_t>());
         if (!r.ok()) return corrupt(at, "Chunk record is shorter than its fields");
         auto data = decompress(compression, records, uncompressedSize);
-        if (!data.isOk()) return corrupt(at, "chunk " + std::to_string(report_.chunkCount) + ": " + data.status().message());
+        if (!data.isOk())
+            return corrupt(
+                at, "chunk " + std::to_string(report_.chunkCount) + ": " + data.status().message());
         if (crc != 0 && crc32Update(0, data.value()) != crc) {
             return corrupt(at, "chunk " + std::to_string(report_.chunkCount) +
                                    " fails its CRC: the file was damaged after it was written");
@@ -137,7 +145,9 @@ private:
             const auto op = inner.get<uint8_t>();
             const auto length = inner.get<uint64_t>();
             const auto content = inner.bytes(length);
-            if (!inner.ok()) return corrupt(at, "a record inside chunk " + std::to_string(report_.chunkCount) + " overruns the chunk");
+            if (!inner.ok())
+                return corrupt(at, "a record inside chunk " + std::to_string(report_.chunkCount) +
+                                       " overruns the chunk");
             if (!record(op, content, at)) return false;
         }
         ++report_.chunkCount;
@@ -162,10 +172,12 @@ void readSummary(const FileReader& file, ScanReport& report) {
     std::vector<uint8_t> tail;
     if (size < report.readableBytes + kRecordPrefixSize + kFooterContentSize + sizeof(kMcapMagic) ||
         !file.read(footerAt, size - footerAt, tail) ||
-        std::memcmp(tail.data() + tail.size() - sizeof(kMcapMagic), kMcapMagic, sizeof(kMcapMagic)) != 0 ||
+        std::memcmp(tail.data() + tail.size() - sizeof(kMcapMagic), kMcapMagic,
+                    sizeof(kMcapMagic)) != 0 ||
         tail[0] != static_cast<uint8_t>(Opcode::Footer)) {
-        truncated(report, "all data is readable, but the summary and footer are missing: the "
-                          "recorder stopped while closing the file");
+        truncated(report,
+                  "all data is readable, but the summary and footer are missing: the "
+                  "recorder stopped while closing the file");
         return;
     }
     ByteReader footer(std::span<const uint8_t>(tail).subspan(kRecordPrefixSize));
@@ -216,10 +228,14 @@ void readSummary(const FileReader& file, ScanReport& report) {
 
 const char* toString(FileHealth health) {
     switch (health) {
-        case FileHealth::Complete: return "complete";
-        case FileHealth::Truncated: return "truncated";
-        case FileHealth::Corrupt: return "corrupt";
-        case FileHealth::NotMcap: return "not-mcap";
+        case FileHealth::Complete:
+            return "complete";
+        case FileHealth::Truncated:
+            return "truncated";
+        case FileHealth::Corrupt:
+            return "corrupt";
+        case FileHealth::NotMcap:
+            return "not-mcap";
     }
     return "unknown";
 }

@@ -88,8 +88,9 @@ Status McapWriter::open(const std::string& path, const McapWriterOptions& option
     if (fd_ >= 0) return Status(StatusCode::Internal, "McapWriter::open called twice");
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd_ < 0) {
-        return Status(StatusCode::IoError, "cannot create " + path + ": " + std::strerror(errno) +
-                                               (errno == EEXIST ? " (it exists; pick another --out)" : ""));
+        return Status(StatusCode::IoError,
+                      "cannot create " + path + ": " + std::strerror(errno) +
+                          (errno == EEXIST ? " (it exists; pick another --out)" : ""));
     }
     path_ = path;
     options_ = options;
@@ -106,7 +107,8 @@ Status McapWriter::writeBytes(std::span<const uint8_t> bytes) {
         const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
-            return Status(StatusCode::IoError, "writing " + path_ + " failed: " + std::strerror(errno));
+            return Status(StatusCode::IoError,
+                          "writing " + path_ + " failed: " + std::strerror(errno));
         }
         crc_ = crc32Update(crc_, bytes.first(static_cast<size_t>(n)));
         offset_ += static_cast<uint64_t>(n);
@@ -135,7 +137,8 @@ Result<uint16_t> McapWriter::addChannel(const std::string& topic, uint16_t schem
                                         const std::string& messageEncoding,
                                         const std::map<std::string, std::string>& metadata) {
     if (fd_ < 0) return Status(StatusCode::Internal, "McapWriter::addChannel before open");
-    if (channels_.size() >= 65535) return Status(StatusCode::InvalidInput, "more than 65535 channels");
+    if (channels_.size() >= 65535)
+        return Status(StatusCode::InvalidInput, "more than 65535 channels");
     ChannelRecord channel{static_cast<uint16_t>(channels_.size() + 1), schemaId, topic,
                           messageEncoding, metadata};
     if (auto s = writeRecord(Opcode::Channel, channelContent(channel)); !s.isOk()) return s;
@@ -148,7 +151,8 @@ Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime
                          uint64_t publishTime, std::span<const uint8_t> data) {
     if (fd_ < 0) return Status(StatusCode::Internal, "McapWriter::write on a closed writer");
     if (channelId == 0 || channelId > channels_.size()) {
-        return Status(StatusCode::Internal, "write to unknown channel " + std::to_string(channelId));
+        return Status(StatusCode::Internal,
+                      "write to unknown channel " + std::to_string(channelId));
     }
     if (chunkMessageIndex_.empty()) chunkStart_ = logTime, chunkEnd_ = logTime;
     chunkStart_ = std::min(chunkStart_, logTime);

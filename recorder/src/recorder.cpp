@@ -27,7 +27,9 @@ Recorder::~Recorder() {
     }
 }
 
-void Recorder::start() { thread_ = std::thread([this] { run(); }); }
+void Recorder::start() {
+    thread_ = std::thread([this] { run(); });
+}
 
 Result<uint16_t> Recorder::channelFor(const core::Message& message) {
     if (auto it = channels_.find(message.topic); it != channels_.end()) return it->second;
@@ -52,9 +54,11 @@ Status Recorder::writeOne(const core::Message& message) {
     if (!channel.isOk()) return channel.status();
     const auto payload = encodeCdr(message.payload);
     const auto& header = message.header();
-    const auto toU64 = [](core::Stamp s) { return static_cast<uint64_t>(std::max<int64_t>(0, s.nanoseconds())); };
-    if (auto s = writer_.write(channel.value(), sequences_[channel.value()]++, toU64(header.receiveTime),
-                               toU64(header.stamp), payload);
+    const auto toU64 = [](core::Stamp s) {
+        return static_cast<uint64_t>(std::max<int64_t>(0, s.nanoseconds()));
+    };
+    if (auto s = writer_.write(channel.value(), sequences_[channel.value()]++,
+                               toU64(header.receiveTime), toU64(header.stamp), payload);
         !s.isOk()) {
         return s;
     }
@@ -76,7 +80,8 @@ void Recorder::run() {
             if (writer_.openChunkBytes() == 0) chunkOpened = std::chrono::steady_clock::now();
             if (Status s = writeOne(*message); !s.isOk()) {
                 // Keep draining so drivers never back up, but say loudly that data is lost.
-                spdlog::error("recorder: {}; recording into {} stops here", s.message(), options_.path);
+                spdlog::error("recorder: {}; recording into {} stops here", s.message(),
+                              options_.path);
                 std::lock_guard lock(mutex_);
                 error_ = s;
                 failed = true;

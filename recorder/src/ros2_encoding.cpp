@@ -15,9 +15,7 @@ void putHeader(CdrWriter& w, const core::Header& h) {
     w.string(h.frameId);
 }
 
-void putVector3(CdrWriter& w, const core::Vector3& v) {
-    w.put(v.x), w.put(v.y), w.put(v.z);
-}
+void putVector3(CdrWriter& w, const core::Vector3& v) { w.put(v.x), w.put(v.y), w.put(v.z); }
 
 struct PointFieldSpec {
     const char* name;
@@ -26,7 +24,7 @@ struct PointFieldSpec {
 };
 
 constexpr PointFieldSpec kPointFields[] = {
-    {"x", 0, 7}, {"y", 4, 7}, {"z", 8, 7}, {"intensity", 12, 7},
+    {"x", 0, 7},    {"y", 4, 7},     {"z", 8, 7},  {"intensity", 12, 7},
     {"tag", 16, 2}, {"line", 17, 2}, {"t", 18, 6},
 };
 
@@ -110,8 +108,8 @@ std::vector<uint8_t> encodeCdr(const core::CameraInfo& info) {
     w.fixedArray<double>(info.k);
     w.fixedArray<double>(info.r);
     w.fixedArray<double>(info.p);
-    w.put<uint32_t>(0);  // binning_x
-    w.put<uint32_t>(0);  // binning_y
+    w.put<uint32_t>(0);                              // binning_x
+    w.put<uint32_t>(0);                              // binning_y
     for (int i = 0; i < 4; ++i) w.put<uint32_t>(0);  // roi: the full image
     w.put<uint8_t>(0);                               // do_rectify
     return w.take();
@@ -125,11 +123,16 @@ const Ros2Schema& ros2SchemaOf(const core::Payload& payload) {
     return std::visit(
         [](const auto& p) -> const Ros2Schema& {
             using T = std::decay_t<decltype(*p)>;
-            if constexpr (std::is_same_v<T, core::PointCloud>) return schemas::pointCloud2();
-            else if constexpr (std::is_same_v<T, core::Imu>) return schemas::imu();
-            else if constexpr (std::is_same_v<T, core::Image>) return schemas::image();
-            else if constexpr (std::is_same_v<T, core::CompressedImage>) return schemas::compressedImage();
-            else return schemas::cameraInfo();
+            if constexpr (std::is_same_v<T, core::PointCloud>)
+                return schemas::pointCloud2();
+            else if constexpr (std::is_same_v<T, core::Imu>)
+                return schemas::imu();
+            else if constexpr (std::is_same_v<T, core::Image>)
+                return schemas::image();
+            else if constexpr (std::is_same_v<T, core::CompressedImage>)
+                return schemas::compressedImage();
+            else
+                return schemas::cameraInfo();
         },
         payload);
 }

@@ -57,36 +57,36 @@ const Ros2Schema& imu() {
         "float64[9] orientation_covariance\ngeometry_msgs/Vector3 angular_velocity\n"
         "float64[9] angular_velocity_covariance\ngeometry_msgs/Vector3 linear_acceleration\n"
         "float64[9] linear_acceleration_covariance\n",
-        withHeader({{"geometry_msgs/Quaternion", kQuaternion},
-                    {"geometry_msgs/Vector3", kVector3}}));
+        withHeader(
+            {{"geometry_msgs/Quaternion", kQuaternion}, {"geometry_msgs/Vector3", kVector3}}));
     return s;
 }
 
 const Ros2Schema& image() {
-    static const Ros2Schema s = compose(
-        "sensor_msgs/msg/Image",
-        "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\n"
-        "uint8 is_bigendian\nuint32 step\nuint8[] data\n",
-        kHeaderDeps);
+    static const Ros2Schema s =
+        compose("sensor_msgs/msg/Image",
+                "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\n"
+                "uint8 is_bigendian\nuint32 step\nuint8[] data\n",
+                kHeaderDeps);
     return s;
 }
 
 const Ros2Schema& compressedImage() {
-    static const Ros2Schema s = compose("sensor_msgs/msg/CompressedImage",
-                                        "std_msgs/Header header\nstring format\nuint8[] data\n",
-                                        kHeaderDeps);
+    static const Ros2Schema s =
+        compose("sensor_msgs/msg/CompressedImage",
+                "std_msgs/Header header\nstring format\nuint8[] data\n", kHeaderDeps);
     return s;
 }
 
 const Ros2Schema& cameraInfo() {
-    static const Ros2Schema s = compose(
-        "sensor_msgs/msg/CameraInfo",
-        "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\n"
-        "float64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\n"
-        "uint32 binning_y\nsensor_msgs/RegionOfInterest roi\n",
-        withHeader({{"sensor_msgs/RegionOfInterest",
-                     "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\n"
-                     "bool do_rectify\n"}}));
+    static const Ros2Schema s =
+        compose("sensor_msgs/msg/CameraInfo",
+                "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\n"
+                "float64[] d\nfloat64[9] k\nfloat64[9] r\nfloat64[12] p\nuint32 binning_x\n"
+                "uint32 binning_y\nsensor_msgs/RegionOfInterest roi\n",
+                withHeader({{"sensor_msgs/RegionOfInterest",
+                             "uint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\n"
+                             "bool do_rectify\n"}}));
     return s;
 }
 
@@ -97,9 +97,10 @@ namespace livgm::recorder {
 const std::string& ros2SensorQosYaml() {
     static const std::string kDurationMax = "    sec: 2147483647\n    nsec: 4294967295\n";
     static const std::string kYaml =
-        "- history: 1\n  depth: 0\n  reliability: 2\n  durability: 2\n  deadline:\n" + kDurationMax +
-        "  lifespan:\n" + kDurationMax + "  liveliness: 1\n  liveliness_lease_duration:\n" +
-        kDurationMax + "  avoid_ros_namespace_conventions: false\n";
+        "- history: 1\n  depth: 0\n  reliability: 2\n  durability: 2\n  deadline:\n" +
+        kDurationMax + "  lifespan:\n" + kDurationMax +
+        "  liveliness: 1\n  liveliness_lease_duration:\n" + kDurationMax +
+        "  avoid_ros_namespace_conventions: false\n";
     return kYaml;
 }
 

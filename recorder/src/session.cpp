@@ -49,13 +49,15 @@ Result<std::string> createSessionDir(const std::string& outDir, const std::strin
     // Two sessions started in the same second get distinct folders; nothing is overwritten.
     for (int n = 2; ::mkdir(dir.c_str(), 0755) != 0; ++n) {
         if (errno != EEXIST || n > 99) {
-            return Status(StatusCode::IoError, "cannot create " + dir + ": " + std::strerror(errno));
+            return Status(StatusCode::IoError,
+                          "cannot create " + dir + ": " + std::strerror(errno));
         }
         dir = base + "-" + std::to_string(n);
     }
     std::filesystem::copy_file(rigFile, dir + "/rig.yaml", ec);
     if (ec) {
-        return Status(StatusCode::IoError, "cannot copy " + rigFile + " into " + dir + ": " + ec.message());
+        return Status(StatusCode::IoError,
+                      "cannot copy " + rigFile + " into " + dir + ": " + ec.message());
     }
     return dir;
 }
@@ -65,25 +67,36 @@ Status writeSessionJson(const std::string& path, const SessionReport& r) {
     j.beginObject();
     j.field("software", "livgm " + r.softwareVersion);
     j.field("rig", r.rigName).field("rig_file", r.rigFile);
-    j.key("start").beginObject().field("ns", r.start.nanoseconds())
-        .field("utc", utcText(r.start, "%Y-%m-%dT%H:%M:%SZ")).endObject();
-    j.key("stop").beginObject().field("ns", r.stop.nanoseconds())
-        .field("utc", utcText(r.stop, "%Y-%m-%dT%H:%M:%SZ")).endObject();
+    j.key("start")
+        .beginObject()
+        .field("ns", r.start.nanoseconds())
+        .field("utc", utcText(r.start, "%Y-%m-%dT%H:%M:%SZ"))
+        .endObject();
+    j.key("stop")
+        .beginObject()
+        .field("ns", r.stop.nanoseconds())
+        .field("utc", utcText(r.stop, "%Y-%m-%dT%H:%M:%SZ"))
+        .endObject();
     j.field("duration_s", core::toSeconds(r.stop - r.start));
     j.field("stop_reason", r.stopReason);
     j.field("health", r.health);
     j.key("logs").beginArray();
     for (const auto& f : r.logFiles) j.value(f);
     j.endArray();
-    j.key("recorder").beginObject()
+    j.key("recorder")
+        .beginObject()
         .field("messages_written", r.recorder.messagesWritten)
         .field("messages_lost", r.recorder.messagesLost)
         .field("queue_drops", r.busDrops)
         .field("file_bytes", r.recorder.fileBytes);
     j.key("topics").beginObject();
     for (const auto& [topic, t] : r.recorder.topics) {
-        j.key(topic).beginObject().field("schema", t.schema).field("messages", t.messages)
-            .field("bytes", t.bytes).endObject();
+        j.key(topic)
+            .beginObject()
+            .field("schema", t.schema)
+            .field("messages", t.messages)
+            .field("bytes", t.bytes)
+            .endObject();
     }
     j.endObject().endObject();
     j.key("devices").beginArray();
@@ -105,7 +118,8 @@ Status writeSessionJson(const std::string& path, const SessionReport& r) {
         if (!out.flush()) return Status(StatusCode::IoError, "cannot write " + temp);
     }
     if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        return Status(StatusCode::IoError, "cannot rename " + temp + " to " + path + ": " + std::strerror(errno));
+        return Status(StatusCode::IoError,
+                      "cannot rename " + temp + " to " + path + ": " + std::strerror(errno));
     }
     return Status::ok();
 }

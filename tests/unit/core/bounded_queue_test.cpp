@@ -14,7 +14,8 @@ TEST(BoundedQueue, RefusesAndCountsWhenFull) {
     EXPECT_FALSE(q.tryPush(3));
     EXPECT_EQ(q.pushed(), 2u);
     EXPECT_EQ(q.dropped(), 1u);
-    EXPECT_EQ(q.pop(std::chrono::milliseconds(0)).value(), 1);  // oldest first; the newest was refused
+    EXPECT_EQ(q.pop(std::chrono::milliseconds(0)).value(),
+              1);  // oldest first; the newest was refused
     EXPECT_EQ(q.pop(std::chrono::milliseconds(0)).value(), 2);
 }
 
@@ -27,7 +28,8 @@ TEST(BoundedQueue, CloseDrainsThenEnds) {
     EXPECT_TRUE(q.closedAndEmpty());
     const auto start = std::chrono::steady_clock::now();
     EXPECT_FALSE(q.pop(std::chrono::seconds(5)).has_value());
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));  // no waiting once closed
+    EXPECT_LT(std::chrono::steady_clock::now() - start,
+              std::chrono::seconds(1));  // no waiting once closed
 }
 
 TEST(BoundedQueue, ManyProducersLoseNothingUncounted) {

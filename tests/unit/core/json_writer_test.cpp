@@ -15,7 +15,10 @@ TEST(JsonWriter, NestsAndSeparates) {
 
 TEST(JsonWriter, EscapesStringsAndNullsNonFiniteNumbers) {
     JsonWriter j;
-    j.beginArray().value("q\"b\\n\n\x01").value(std::numeric_limits<double>::quiet_NaN()).endArray();
+    j.beginArray()
+        .value("q\"b\\n\n\x01")
+        .value(std::numeric_limits<double>::quiet_NaN())
+        .endArray();
     EXPECT_EQ(j.str(), "[\n  \"q\\\"b\\\\n\\n\\u0001\",\n  null\n]\n");
 }
 

@@ -55,7 +55,9 @@ TEST(RigDescription, AWrongTypeIsAnError) {
     std::string yaml = kMinimalRig;
     yaml.replace(yaml.find("200"), 3, "fast");
     const std::string e = errorOf(yaml);
-    EXPECT_NE(e.find("rig.yaml:7: imus[0].rate_hz: expected a number, found 'fast'"), std::string::npos) << e;
+    EXPECT_NE(e.find("rig.yaml:7: imus[0].rate_hz: expected a number, found 'fast'"),
+              std::string::npos)
+        << e;
 }
 
 TEST(RigDescription, AnOutOfRangeNumberSaysTheRange) {

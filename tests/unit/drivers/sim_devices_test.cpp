@@ -21,7 +21,8 @@ std::vector<core::Message> drain(core::MessageQueue& queue) {
 
 // Produces `count` samples on the device's time grid starting at `first`, without waiting
 // for real time, so the tests hold on any machine and under sanitizers.
-std::vector<core::Message> sample(PeriodicDevice& device, core::Stamp first, core::Duration period, int count) {
+std::vector<core::Message> sample(PeriodicDevice& device, core::Stamp first, core::Duration period,
+                                  int count) {
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
     EXPECT_TRUE(device.configure(bus).isOk());
@@ -48,7 +49,8 @@ TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
         EXPECT_EQ(cloud.points.front().offsetNs, 0u);
         EXPECT_NEAR(cloud.points[1].offsetNs, 4167, 1);
         EXPECT_LT(cloud.points.back().offsetNs, 100'000'000u);
-        for (size_t i = 1; i < cloud.points.size(); ++i) ASSERT_GE(cloud.points[i].offsetNs, cloud.points[i - 1].offsetNs);
+        for (size_t i = 1; i < cloud.points.size(); ++i)
+            ASSERT_GE(cloud.points[i].offsetNs, cloud.points[i - 1].offsetNs);
     }
     EXPECT_EQ(lidar.counters().at("scans"), 3u);
     EXPECT_EQ(lidar.counters().at("points"), 72000u);
@@ -61,7 +63,8 @@ TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
     description.name = "avia";
     description.rangeNoiseM = 0.02;
     SimLidar lidar(description, world);
-    const auto messages = sample(lidar, origin + std::chrono::seconds(2), std::chrono::milliseconds(100), 1);
+    const auto messages =
+        sample(lidar, origin + std::chrono::seconds(2), std::chrono::milliseconds(100), 1);
     ASSERT_EQ(messages.size(), 1u);
     const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(messages[0].payload);
     // Re-measure each point's ray in the world at the point's own time: the reported range
@@ -134,7 +137,8 @@ TEST(SimImu, WalkingTurnsAtTheTrajectorysYawRate) {
     double sum = 0;
     const int n = 1000;
     for (int i = 0; i < n; ++i) {
-        sum += world->motionAt(world->origin() + std::chrono::milliseconds(i * 10)).angularVelocity.z();
+        sum += world->motionAt(world->origin() + std::chrono::milliseconds(i * 10))
+                   .angularVelocity.z();
     }
     EXPECT_NEAR(sum / n, 1 / 1.5, 0.02);
 }
@@ -155,7 +159,8 @@ TEST(SimCamera, DeliversTexturedBayerFramesWithCameraInfo) {
     EXPECT_EQ(image.data.size(), 160u * 128u);
     // Texture, not flat colour: neighbouring same-colour pixels differ across the frame.
     int edges = 0;
-    for (size_t i = 2; i < image.data.size(); ++i) edges += std::abs(image.data[i] - image.data[i - 2]) > 8;
+    for (size_t i = 2; i < image.data.size(); ++i)
+        edges += std::abs(image.data[i] - image.data[i - 2]) > 8;
     EXPECT_GT(edges, 500);
     EXPECT_EQ(messages[1].topic, "/camera/camera_info");
     const auto& info = *std::get<std::shared_ptr<const core::CameraInfo>>(messages[1].payload);

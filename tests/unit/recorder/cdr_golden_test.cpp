@@ -16,7 +16,8 @@ std::vector<uint8_t> golden(const std::string& name) {
     std::string hex;
     in >> hex;
     std::vector<uint8_t> bytes;
-    for (size_t i = 0; i + 1 < hex.size(); i += 2) bytes.push_back(static_cast<uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+    for (size_t i = 0; i + 1 < hex.size(); i += 2)
+        bytes.push_back(static_cast<uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
     return bytes;
 }
 
@@ -80,9 +81,11 @@ TEST(CdrGolden, CameraInfo) {
 TEST(Ros2Schemas, NameTheirDependenciesAsTheFieldsReferenceThem) {
     // Foxglove's parser rejects "MSG: std_msgs/msg/Header" for a field typed std_msgs/Header.
     const auto& text = ros2SchemaOf(std::make_shared<const core::Imu>()).text;
-    EXPECT_NE(text.find("\n" + std::string(80, '=') + "\nMSG: std_msgs/Header\n"), std::string::npos);
+    EXPECT_NE(text.find("\n" + std::string(80, '=') + "\nMSG: std_msgs/Header\n"),
+              std::string::npos);
     EXPECT_EQ(text.find("MSG: std_msgs/msg/"), std::string::npos);
-    EXPECT_EQ(ros2SchemaOf(std::make_shared<const core::PointCloud>()).name, "sensor_msgs/msg/PointCloud2");
+    EXPECT_EQ(ros2SchemaOf(std::make_shared<const core::PointCloud>()).name,
+              "sensor_msgs/msg/PointCloud2");
 }
 
 }  // namespace livgm::recorder

@@ -15,9 +15,11 @@ TEST(LogSummary, CountsRatesStampsGapsAndBytesPerTopic) {
     const std::vector<uint8_t> payload(10);
     // 200 Hz for 1 s, then a 0.5 s hole, then 200 Hz again.
     uint64_t t = 1'000'000'000;
-    for (int i = 0; i < 201; ++i, t += 5'000'000) ASSERT_TRUE(writer.write(imu, i, t, t, payload).isOk());
+    for (int i = 0; i < 201; ++i, t += 5'000'000)
+        ASSERT_TRUE(writer.write(imu, i, t, t, payload).isOk());
     t += 500'000'000 - 5'000'000;
-    for (int i = 0; i < 100; ++i, t += 5'000'000) ASSERT_TRUE(writer.write(imu, 201 + i, t, t, payload).isOk());
+    for (int i = 0; i < 100; ++i, t += 5'000'000)
+        ASSERT_TRUE(writer.write(imu, 201 + i, t, t, payload).isOk());
     ASSERT_TRUE(writer.close().isOk());
 
     const auto s = summarizeLog(path);

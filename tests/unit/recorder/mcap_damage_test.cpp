@@ -20,13 +20,16 @@ TEST(McapDamage, TruncationAtAnyByteReadsAPrefixAndSaysTruncated) {
     size_t previous = 0;
     size_t cuts = 0;
     for (size_t cut = 9; cut < bytes.size(); cut += 211) {
-        writeFile(cutPath, std::vector<uint8_t>(bytes.begin(), bytes.begin() + static_cast<long>(cut)));
+        writeFile(cutPath,
+                  std::vector<uint8_t>(bytes.begin(), bytes.begin() + static_cast<long>(cut)));
         const auto back = readBack(cutPath);
-        ASSERT_EQ(back.report.health, FileHealth::Truncated) << "cut at " << cut << ": " << back.report.detail;
+        ASSERT_EQ(back.report.health, FileHealth::Truncated)
+            << "cut at " << cut << ": " << back.report.detail;
         EXPECT_FALSE(back.report.detail.empty());
         ASSERT_LE(back.messages.size(), written.size());
         EXPECT_GE(back.messages.size(), previous) << "a longer file gave fewer messages";
-        for (size_t i = 0; i < back.messages.size(); ++i) ASSERT_EQ(back.messages[i].data, written[i].data);
+        for (size_t i = 0; i < back.messages.size(); ++i)
+            ASSERT_EQ(back.messages[i].data, written[i].data);
         previous = back.messages.size();
         ++cuts;
     }
@@ -42,7 +45,8 @@ TEST(McapDamage, ACutInsideAChunkLosesOnlyThatChunk) {
     writeFile(path, bytes);
     const auto back = readBack(path);
     EXPECT_EQ(back.report.health, FileHealth::Truncated);
-    EXPECT_NE(back.report.detail.find("ends inside a Chunk record"), std::string::npos) << back.report.detail;
+    EXPECT_NE(back.report.detail.find("ends inside a Chunk record"), std::string::npos)
+        << back.report.detail;
     // Chunks of ~8 KiB hold ~60 messages: half the file keeps all but the one cut chunk.
     EXPECT_GT(back.messages.size(), written.size() / 2 - 70);
     EXPECT_LT(back.messages.size(), written.size() / 2 + 10);
@@ -60,7 +64,8 @@ TEST_P(McapCorruption, AFlippedByteInAChunkIsReportedAsCorrupt) {
     EXPECT_EQ(back.report.health, FileHealth::Corrupt) << back.report.detail;
     EXPECT_LT(back.messages.size(), written.size());
     EXPECT_GT(back.messages.size(), 100u);  // everything before the damage is still read
-    for (size_t i = 0; i < back.messages.size(); ++i) ASSERT_EQ(back.messages[i].data, written[i].data);
+    for (size_t i = 0; i < back.messages.size(); ++i)
+        ASSERT_EQ(back.messages[i].data, written[i].data);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCompressions, McapCorruption,

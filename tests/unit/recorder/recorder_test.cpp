@@ -50,8 +50,8 @@ TEST(Recorder, WritesEveryBusMessageWithItsTimesAndSchema) {
     const auto report = scanMcapFile(options.path, callbacks);
     EXPECT_EQ(report.health, FileHealth::Complete);
     EXPECT_EQ(imuCount, 50);
-    EXPECT_EQ(first, 5'000'000'000u);        // publishTime = measurement time
-    EXPECT_EQ(firstLog, 5'000'300'000u);     // logTime = receive time
+    EXPECT_EQ(first, 5'000'000'000u);     // publishTime = measurement time
+    EXPECT_EQ(firstLog, 5'000'300'000u);  // logTime = receive time
 }
 
 TEST(Recorder, AnOpenFailureIsReportedNotThrown) {
@@ -60,7 +60,8 @@ TEST(Recorder, AnOpenFailureIsReportedNotThrown) {
     options.path = "/nonexistent-dir/log.mcap";
     auto recorder = Recorder::open(options, bus.subscribe("recorder", 10));
     ASSERT_FALSE(recorder.isOk());
-    EXPECT_NE(recorder.status().message().find("cannot create /nonexistent-dir/log.mcap"), std::string::npos);
+    EXPECT_NE(recorder.status().message().find("cannot create /nonexistent-dir/log.mcap"),
+              std::string::npos);
 }
 
 }  // namespace livgm::recorder

@@ -17,8 +17,8 @@ std::string tempPath(const std::string& name) {
     return path.string();
 }
 
-std::vector<WrittenMessage> writeTestLog(const std::string& path, Compression compression, int count,
-                                         size_t chunkSize) {
+std::vector<WrittenMessage> writeTestLog(const std::string& path, Compression compression,
+                                         int count, size_t chunkSize) {
     McapWriter writer;
     McapWriterOptions options;
     options.compression = compression;
@@ -31,8 +31,9 @@ std::vector<WrittenMessage> writeTestLog(const std::string& path, Compression co
     }
     std::vector<WrittenMessage> written;
     for (int i = 0; i < count; ++i) {
-        WrittenMessage m{channels[i % 3], static_cast<uint32_t>(i / 3), 1'000'000'000ull + i * 5'000'000ull,
-                         999'000'000ull + i * 5'000'000ull, std::vector<uint8_t>(100 + i % 50)};
+        WrittenMessage m{channels[i % 3], static_cast<uint32_t>(i / 3),
+                         1'000'000'000ull + i * 5'000'000ull, 999'000'000ull + i * 5'000'000ull,
+                         std::vector<uint8_t>(100 + i % 50)};
         // Noise-like bytes: compression leaves the chunks about as large as the data, so byte
         // offsets in damage tests land in the data section whatever the compression.
         uint32_t state = 2166136261u ^ static_cast<uint32_t>(i);
@@ -67,7 +68,8 @@ std::vector<uint8_t> readFile(const std::string& path) {
 
 void writeFile(const std::string& path, const std::vector<uint8_t>& bytes) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace livgm::recorder::testing

@@ -17,7 +17,7 @@ namespace livgm::core {
 // Thread-safe.
 template <typename T>
 class BoundedQueue {
-public:
+  public:
     explicit BoundedQueue(size_t capacity) : capacity_(capacity) {}
 
     // Returns false (and counts a drop) when the queue is full or closed.
@@ -73,7 +73,7 @@ public:
     }
     size_t capacity() const { return capacity_; }
 
-private:
+  private:
     const size_t capacity_;
     mutable std::mutex mutex_;
     std::condition_variable ready_;

@@ -25,7 +25,7 @@ struct SubscriberCounters {
 // Thread-safe. Subscribing while drivers publish is allowed; a subscriber sees the messages
 // published after it subscribed.
 class Bus {
-public:
+  public:
     // `name` identifies the consumer in drop reports ("recorder", "lio").
     std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity);
 
@@ -38,7 +38,7 @@ public:
     uint64_t published() const;
     std::vector<SubscriberCounters> subscriberCounters() const;
 
-private:
+  private:
     struct Subscriber {
         std::string name;
         std::shared_ptr<MessageQueue> queue;

@@ -18,12 +18,12 @@ namespace livgm::core {
 
 // Thrown only inside config parsing; loaders turn it into a Status (DESIGN.md §8).
 class ConfigError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class ConfigMap {
-public:
+  public:
     // `file` names the source in messages; `path` is where this mapping sits ("cameras[0]").
     ConfigMap(YAML::Node node, std::string file, std::string path);
 
@@ -49,8 +49,8 @@ public:
     // A list of numbers of exactly `size` elements (size 0: any length).
     std::vector<double> requiredNumbers(const std::string& key, size_t size, double min,
                                         double max);
-    std::vector<double> optionalNumbers(const std::string& key, size_t size, double min,
-                                        double max, std::vector<double> fallback);
+    std::vector<double> optionalNumbers(const std::string& key, size_t size, double min, double max,
+                                        std::vector<double> fallback);
 
     ConfigMap requiredMap(const std::string& key);
     std::optional<ConfigMap> optionalMap(const std::string& key);
@@ -66,7 +66,7 @@ public:
     const std::string& file() const { return file_; }
     const std::string& path() const { return path_; }
 
-private:
+  private:
     YAML::Node valueOf(const std::string& key);
     std::string where(const YAML::Node& node) const;
     std::string keyPath(const std::string& key) const;

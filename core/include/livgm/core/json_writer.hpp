@@ -10,7 +10,7 @@
 namespace livgm::core {
 
 class JsonWriter {
-public:
+  public:
     JsonWriter& beginObject();
     JsonWriter& endObject();
     JsonWriter& beginArray();
@@ -33,7 +33,7 @@ public:
 
     const std::string& str() const { return out_; }
 
-private:
+  private:
     void beforeValue();
     void open(char bracket);
     void close(char bracket);

@@ -13,7 +13,7 @@ using Duration = std::chrono::nanoseconds;
 // Rig time is the host's CLOCK_REALTIME as disciplined by PTP/chrony. A Stamp is kept as a
 // signed count so that differences and pre-epoch device times never wrap silently.
 class Stamp {
-public:
+  public:
     constexpr Stamp() = default;
     static constexpr Stamp fromNanoseconds(int64_t ns) { return Stamp(ns); }
     static constexpr Stamp fromSeconds(double s) { return Stamp(static_cast<int64_t>(s * 1e9)); }
@@ -35,7 +35,7 @@ public:
     }
     constexpr auto operator<=>(const Stamp&) const = default;
 
-private:
+  private:
     static constexpr int64_t kPerSecond = 1'000'000'000;
     constexpr explicit Stamp(int64_t ns) : ns_(ns) {}
     static constexpr int64_t floorDiv(int64_t a, int64_t b) {

@@ -24,7 +24,7 @@ const char* toString(StatusCode code);
 
 // A failure carries a message that tells the user what is wrong and what to do about it.
 class [[nodiscard]] Status {
-public:
+  public:
     Status() = default;
     Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
     static Status ok() { return {}; }
@@ -33,7 +33,7 @@ public:
     StatusCode code() const { return code_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     StatusCode code_ = StatusCode::Ok;
     std::string message_;
 };
@@ -41,10 +41,11 @@ private:
 // Either a value or the Status that explains why there is none.
 template <typename T>
 class [[nodiscard]] Result {
-public:
+  public:
     Result(T value) : state_(std::move(value)) {}
     Result(Status status) : state_(std::move(status)) {
-        assert(!std::get<Status>(state_).isOk() && "a Result built from a Status must be a failure");
+        assert(!std::get<Status>(state_).isOk() &&
+               "a Result built from a Status must be a failure");
     }
 
     bool isOk() const { return std::holds_alternative<T>(state_); }
@@ -60,7 +61,7 @@ public:
     T* operator->() { return &value(); }
     const T* operator->() const { return &value(); }
 
-private:
+  private:
     std::variant<T, Status> state_;
 };
 

@@ -19,7 +19,7 @@ enum class DeviceState { Unconfigured, Configured, Running, Error };
 const char* toString(DeviceState state);
 
 class Device {
-public:
+  public:
     virtual ~Device() = default;
 
     virtual const std::string& name() const = 0;

@@ -17,7 +17,7 @@ namespace livgm::drivers {
 core::Duration periodOf(double rateHz);
 
 class PeriodicDevice : public Device {
-public:
+  public:
     PeriodicDevice(std::string name, core::Duration period, core::Stamp gridOrigin);
     ~PeriodicDevice() override;
 
@@ -32,7 +32,7 @@ public:
     // device must be configured and not running.
     core::Status produceAt(core::Stamp stamp);
 
-protected:
+  protected:
     // Called on the device thread once per grid point, in real time. `stamp` is the sample's
     // measurement time on the rig clock; publish through bus().
     virtual void produce(core::Stamp stamp) = 0;
@@ -41,7 +41,7 @@ protected:
     virtual core::Duration completionDelay() const { return core::Duration(0); }
     core::Bus& bus() { return *bus_; }
 
-private:
+  private:
     void run();
 
     const std::string name_;

@@ -14,11 +14,11 @@ struct TopicSummary {
     std::string topic;
     std::string schema;
     uint64_t messages = 0;
-    uint64_t bytes = 0;              // CDR payload bytes
-    int64_t firstStampNs = 0;        // measurement times (MCAP publishTime)
+    uint64_t bytes = 0;        // CDR payload bytes
+    int64_t firstStampNs = 0;  // measurement times (MCAP publishTime)
     int64_t lastStampNs = 0;
-    int64_t largestGapNs = 0;        // between consecutive stamps
-    int64_t largestGapAtNs = 0;      // the stamp that ends that gap
+    int64_t largestGapNs = 0;    // between consecutive stamps
+    int64_t largestGapAtNs = 0;  // the stamp that ends that gap
     double rateHz() const;
 };
 

@@ -25,7 +25,7 @@ const char* toString(FileHealth health);
 
 struct ScanReport {
     FileHealth health = FileHealth::Complete;
-    std::string detail;          // what went wrong and where, for the user
+    std::string detail;  // what went wrong and where, for the user
     uint64_t fileSize = 0;
     uint64_t readableBytes = 0;  // where the readable data ends
     uint64_t chunkCount = 0;

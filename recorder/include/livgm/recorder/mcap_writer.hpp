@@ -25,7 +25,7 @@ struct McapWriterOptions {
 
 // Thread-bound: one thread writes a file.
 class McapWriter {
-public:
+  public:
     McapWriter() = default;
     McapWriter(const McapWriter&) = delete;
     McapWriter& operator=(const McapWriter&) = delete;
@@ -56,7 +56,7 @@ public:
     uint64_t bytesWritten() const { return offset_; }
     uint64_t messageCount() const { return statistics_.messageCount; }
 
-private:
+  private:
     core::Status writeBytes(std::span<const uint8_t> bytes);
     core::Status writeRecord(Opcode opcode, std::span<const uint8_t> content);
 

@@ -37,7 +37,7 @@ struct RecorderCounters {
 
 // Thread-safe: counters() may be called from any thread while it runs.
 class Recorder {
-public:
+  public:
     static core::Result<std::unique_ptr<Recorder>> open(const RecorderOptions& options,
                                                         std::shared_ptr<core::MessageQueue> queue);
     ~Recorder();
@@ -49,7 +49,7 @@ public:
 
     RecorderCounters counters() const;
 
-private:
+  private:
     Recorder(RecorderOptions options, std::shared_ptr<core::MessageQueue> queue);
     void run();
     core::Status writeOne(const core::Message& message);
