@@ -1,6 +1,7 @@
 # recorder: MCAP writer and reader, ROS 2 CDR encoding and schemas, the recording service.
 # It links core only: it never sees a driver (DESIGN.md §2).
 add_library(livgm_recorder STATIC
+    src/cdr_reader.cpp
     src/compression.cpp
     src/log_summary.cpp
     src/mcap_reader.cpp
@@ -10,6 +11,11 @@ add_library(livgm_recorder STATIC
     src/ros2_schemas.cpp
     src/session.cpp
 )
+# Our own message definitions (msg/*.msg) become string constants, so the schema text stored in
+# every log is exactly the file the interop checks read.
+file(READ msg/LidarStatus.msg LIVGM_LIDAR_STATUS_MSG)
+configure_file(src/livgm_msgs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp @ONLY)
+target_sources(livgm_recorder PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp)
 target_include_directories(livgm_recorder PUBLIC include PRIVATE src)
 target_link_libraries(livgm_recorder
     PUBLIC livgm_core

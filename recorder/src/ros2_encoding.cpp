@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "cdr_reader.hpp"
 #include "cdr_writer.hpp"
 #include "ros2_schemas.hpp"
 
@@ -113,6 +114,53 @@ std::vector<uint8_t> encodeCdr(const core::CameraInfo& info) {
     for (int i = 0; i < 4; ++i) w.put<uint32_t>(0);  // roi: the full image
     w.put<uint8_t>(0);                               // do_rectify
     return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::LidarStatus& s) {
+    CdrWriter w(256);
+    putHeader(w, s.header);
+    w.string(s.device);
+    w.put<uint8_t>(s.connected);
+    w.put<uint8_t>(s.workState);
+    w.put<uint8_t>(s.initProgress);
+    w.put<uint32_t>(s.statusWord);
+    for (uint8_t v : {s.temperature, s.voltage, s.motor, s.dirty}) w.put<uint8_t>(v);
+    for (bool v : {s.firmwareError, s.ppsOk, s.ptpOk, s.fanWarning, s.selfHeating, s.endOfLife}) w.put<uint8_t>(v);
+    w.put<uint8_t>(s.timeSyncSource);
+    w.put<uint8_t>(s.systemStatus);
+    w.put<uint8_t>(s.timestampType);
+    w.put<int64_t>(s.lastDeviceTimeNs);
+    for (uint64_t v : {s.packets, s.points, s.lostPackets, s.strangerDatagrams, s.malformedDatagrams, s.reconnects}) {
+        w.put<uint64_t>(v);
+    }
+    return w.take();
+}
+
+std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::LidarStatus s;
+    const int32_t sec = r.get<int32_t>();
+    const uint32_t nanosec = r.get<uint32_t>();
+    s.header.stamp = core::Stamp::fromNanoseconds(int64_t{sec} * 1'000'000'000 + nanosec);
+    s.header.frameId = r.string();
+    s.device = r.string();
+    s.connected = r.get<uint8_t>();
+    s.workState = r.get<uint8_t>();
+    s.initProgress = r.get<uint8_t>();
+    s.statusWord = r.get<uint32_t>();
+    for (uint8_t* v : {&s.temperature, &s.voltage, &s.motor, &s.dirty}) *v = r.get<uint8_t>();
+    for (bool* v : {&s.firmwareError, &s.ppsOk, &s.ptpOk, &s.fanWarning, &s.selfHeating, &s.endOfLife}) {
+        *v = r.get<uint8_t>();
+    }
+    s.timeSyncSource = r.get<uint8_t>();
+    s.systemStatus = r.get<uint8_t>();
+    s.timestampType = r.get<uint8_t>();
+    s.lastDeviceTimeNs = r.get<int64_t>();
+    for (uint64_t* v : {&s.packets, &s.points, &s.lostPackets, &s.strangerDatagrams, &s.malformedDatagrams, &s.reconnects}) {
+        *v = r.get<uint64_t>();
+    }
+    if (!r.ok()) return std::nullopt;
+    return s;
 }
 
 std::vector<uint8_t> encodeCdr(const core::Payload& payload) {

@@ -90,6 +90,11 @@ const Ros2Schema& cameraInfo() {
     return s;
 }
 
+const Ros2Schema& lidarStatus() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/LidarStatus", lidarStatusMsg(), kHeaderDeps);
+    return s;
+}
+
 }  // namespace livgm::recorder::schemas
 
 namespace livgm::recorder {

@@ -11,5 +11,9 @@ const Ros2Schema& imu();
 const Ros2Schema& image();
 const Ros2Schema& compressedImage();
 const Ros2Schema& cameraInfo();
+const Ros2Schema& lidarStatus();
+
+// The text of recorder/msg/LidarStatus.msg, generated at build time.
+const char* lidarStatusMsg();
 
 }  // namespace livgm::recorder::schemas

@@ -8,6 +8,15 @@ import { requireTool } from "./npm_tools.mjs";
 
 const { ros2humble } = requireTool("@foxglove/rosmsg-msgs-common");
 const { MessageWriter } = requireTool("@foxglove/rosmsg2-serialization");
+const { parse } = requireTool("@foxglove/rosmsg");
+
+// Our own types: the .msg file of the recorder, with the standard Header definitions appended.
+const ownType = (file) => {
+  const text = readFileSync(new URL(`../../recorder/msg/${file}`, import.meta.url), "utf8") +
+    "\n" + "=".repeat(80) + "\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n" +
+    "=".repeat(80) + "\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n";
+  return parse(text, { ros2: true });
+};
 
 const definitionsOf = (root) => {
   const out = [];
@@ -28,6 +37,15 @@ const point = (x, y, z, intensity, tag, line, t) => [...f32(x, y, z, intensity),
 const field = (name, offset, datatype) => ({ name, offset, datatype, count: 1 });
 
 const golden = {
+  lidar_status: [ownType("LidarStatus.msg"), {
+    header: { ...header, frame_id: "livox_frame" },
+    device: "3JEDJ0000000001", connected: true, work_state: 1, init_progress: 0,
+    status_word: 0x8200, temperature: 1, voltage: 0, motor: 2, dirty: 1,
+    firmware_error: false, pps_ok: true, ptp_ok: false, fan_warning: true, self_heating: false, end_of_life: false,
+    time_sync_source: 2, system_status: 1, timestamp_type: 3, last_device_time_ns: -5n,
+    packets: 25000n, points: 2400000n, lost_packets: 3n, stranger_datagrams: 4n, malformed_datagrams: 5n,
+    reconnects: 1n,
+  }],
   imu: ["sensor_msgs/Imu", {
     header: { ...header, frame_id: "livox_imu" },
     orientation: { x: 0, y: 0, z: 0, w: 1 },
@@ -72,7 +90,8 @@ const dir = check ? args[1] : args[0];
 mkdirSync(dir, { recursive: true });
 let mismatches = 0;
 for (const [name, [type, message]] of Object.entries(golden)) {
-  const bytes = new MessageWriter(definitionsOf(type)).writeMessage(message);
+  const definitions = typeof type === "string" ? definitionsOf(type) : type;
+  const bytes = new MessageWriter(definitions).writeMessage(message);
   const hex = Buffer.from(bytes).toString("hex") + "\n";
   const path = `${dir}/${name}.hex`;
   if (check) {

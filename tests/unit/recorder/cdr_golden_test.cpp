@@ -78,6 +78,41 @@ TEST(CdrGolden, CameraInfo) {
     EXPECT_EQ(encodeCdr(info), golden("camera_info"));
 }
 
+core::LidarStatus goldenStatus() {
+    core::LidarStatus s;
+    s.header = header("livox_frame");
+    s.device = "3JEDJ0000000001";
+    s.connected = true;
+    s.workState = 1;
+    s.statusWord = 0x8200;
+    s.temperature = 1, s.motor = 2, s.dirty = 1;
+    s.ppsOk = true, s.fanWarning = true;
+    s.timeSyncSource = 2, s.systemStatus = 1, s.timestampType = 3;
+    s.lastDeviceTimeNs = -5;
+    s.packets = 25000, s.points = 2400000, s.lostPackets = 3, s.strangerDatagrams = 4, s.malformedDatagrams = 5;
+    s.reconnects = 1;
+    return s;
+}
+
+TEST(CdrGolden, LidarStatus) { EXPECT_EQ(encodeCdr(goldenStatus()), golden("lidar_status")); }
+
+TEST(CdrDecode, LidarStatusReadsBackWhatWasWritten) {
+    const auto bytes = encodeCdr(goldenStatus());
+    const auto back = decodeLidarStatus(bytes);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->device, "3JEDJ0000000001");
+    EXPECT_EQ(back->header.stamp, goldenStatus().header.stamp);
+    EXPECT_EQ(back->header.frameId, "livox_frame");
+    EXPECT_EQ(back->motor, 2);
+    EXPECT_TRUE(back->fanWarning);
+    EXPECT_EQ(back->lastDeviceTimeNs, -5);
+    EXPECT_EQ(back->reconnects, 1u);
+    // Truncated or foreign payloads are refused, never read past their end.
+    for (size_t n = 0; n < bytes.size(); n += 7) {
+        EXPECT_FALSE(decodeLidarStatus(std::span(bytes).first(n)).has_value()) << n;
+    }
+}
+
 TEST(Ros2Schemas, NameTheirDependenciesAsTheFieldsReferenceThem) {
     // Foxglove's parser rejects "MSG: std_msgs/msg/Header" for a field typed std_msgs/Header.
     const auto& text = ros2SchemaOf(std::make_shared<const core::Imu>()).text;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,7 +25,11 @@ std::vector<uint8_t> encodeCdr(const core::Imu& imu);
 std::vector<uint8_t> encodeCdr(const core::Image& image);
 std::vector<uint8_t> encodeCdr(const core::CompressedImage& image);
 std::vector<uint8_t> encodeCdr(const core::CameraInfo& info);
+std::vector<uint8_t> encodeCdr(const core::LidarStatus& status);
 std::vector<uint8_t> encodeCdr(const core::Payload& payload);
+
+// Our own status messages are read back by `livgm log info`; empty for a malformed payload.
+std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr);
 
 // The QoS that rosbag2 stores with each channel (offered_qos_profiles): sensor data,
 // best effort, volatile.

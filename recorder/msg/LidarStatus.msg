@@ -1,0 +1,27 @@
+# livgm_msgs/msg/LidarStatus: health of a LiDAR as its driver sees it, about once a second.
+std_msgs/Header header
+string device
+bool connected
+uint8 work_state
+uint8 init_progress
+uint32 status_word
+uint8 temperature
+uint8 voltage
+uint8 motor
+uint8 dirty
+bool firmware_error
+bool pps_ok
+bool ptp_ok
+bool fan_warning
+bool self_heating
+bool end_of_life
+uint8 time_sync_source
+uint8 system_status
+uint8 timestamp_type
+int64 last_device_time_ns
+uint64 packets
+uint64 points
+uint64 lost_packets
+uint64 stranger_datagrams
+uint64 malformed_datagrams
+uint64 reconnects
