@@ -4,10 +4,23 @@ add_library(livgm_drivers STATIC
     src/device.cpp
     src/device_factory.cpp
     src/periodic_device.cpp
+    livox/command_channel.cpp
+    livox/commands.cpp
+    livox/control_frame.cpp
+    livox/data_packet.cpp
+    livox/device_clock.cpp
+    livox/discovery_listener.cpp
+    livox/livox_crc.cpp
+    livox/livox_lidar.cpp
+    livox/scan_assembler.cpp
+    livox/status_word.cpp
+    net/udp_socket.cpp
     sim/analytic_world.cpp
+    sim/avia_scan_model.cpp
+    sim/sim_avia.cpp
     sim/sim_camera.cpp
     sim/sim_imu.cpp
     sim/sim_lidar.cpp
 )
 target_include_directories(livgm_drivers PUBLIC include)
-target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE Eigen3::Eigen)
+target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog)

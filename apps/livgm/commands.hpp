@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 
 Command addRecordCommand(CLI::App& app);
 Command addLogInfoCommand(CLI::App& log);
+Command addSimAviaCommand(CLI::App& app);
 
 }  // namespace livgm::apps

@@ -23,6 +23,11 @@ int main(int argc, char** argv) {
     auto* info = log->add_subcommand("info", "Summarise an MCAP log: topics, rates, gaps, health");
     commands[info] = livgm::apps::addLogInfoCommand(*info);
 
+    auto* sim = app.add_subcommand("sim", "Simulated devices and worlds");
+    sim->require_subcommand(1);
+    auto* avia = sim->add_subcommand("avia", "Run a simulated Livox Avia (Livox SDK 1 over UDP)");
+    commands[avia] = livgm::apps::addSimAviaCommand(*avia);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -103,8 +103,10 @@ int record(const RecordOptions& options) {
     const std::string stopReason = runDevices(in, bus, dir.value());
 
     recorder::SessionReport report;
+    // Stop in reverse order: a driver says goodbye to its device (stop sampling) before a
+    // simulated device it depends on goes away.
+    for (auto it = in.devices.rbegin(); it != in.devices.rend(); ++it) (void)(*it)->stop();
     for (auto& device : in.devices) {
-        (void)device->stop();
         report.devices.push_back({device->name(), drivers::toString(device->state()),
                                   device->counters(), device->lastError()});
     }

@@ -11,6 +11,51 @@ namespace livgm::core {
 namespace {
 
 const std::vector<std::string> kDrivers = {"sim"};
+const std::vector<std::string> kLidarDrivers = {"sim", "livox"};
+
+bool isIpv4(const std::string& text) {
+    int parts = 0, value = -1;
+    for (char c : text + ".") {
+        if (c == '.') {
+            if (value < 0 || value > 255) return false;
+            ++parts, value = -1;
+        } else if (std::isdigit(static_cast<unsigned char>(c))) {
+            value = (value < 0 ? 0 : value * 10) + (c - '0');
+            if (value > 255) return false;
+        } else {
+            return false;
+        }
+    }
+    return parts == 4;
+}
+
+std::string readIpv4(ConfigMap& map, const std::string& key, const std::string& fallback) {
+    const std::string ip = map.optionalString(key, fallback);
+    if (!ip.empty() && !isIpv4(ip)) map.fail(key, "'" + ip + "' is not an IPv4 address like 192.168.1.50");
+    return ip;
+}
+
+LivoxSettings readLivox(ConfigMap& map) {
+    LivoxSettings livox;
+    livox.broadcastCode = map.optionalString("broadcast_code", "");
+    if (!livox.broadcastCode.empty() && livox.broadcastCode.size() != 15) {
+        map.fail("broadcast_code", "a broadcast code has 15 characters (the serial number and one digit, "
+                                   "printed on the device)");
+    }
+    livox.hostIp = readIpv4(map, "host_ip", "");
+    livox.discoveryPort = static_cast<uint16_t>(map.optionalInteger("discovery_port", 1, 65535, 55000));
+    livox.returnMode = map.optionalChoice("return_mode", {"single", "strongest", "dual", "triple"}, "single");
+    livox.imu = map.optionalBool("imu", true);
+    livox.imuFrameId = map.optionalString("imu_frame_id", livox.imuFrameId);
+    if (auto sim = map.optionalMap("simulator")) {
+        livox.simulator.enabled = true;
+        livox.simulator.ip = readIpv4(*sim, "ip", livox.simulator.ip);
+        livox.simulator.initSeconds = sim->optionalNumber("init_seconds", 0, 60, livox.simulator.initSeconds);
+        livox.simulator.timeSync = sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
+        sim->finish();
+    }
+    return livox;
+}
 
 Extrinsic readExtrinsic(ConfigMap& parent) {
     Extrinsic extrinsic;
@@ -32,7 +77,8 @@ Duration millisecondsKey(ConfigMap& map, const std::string& key, double min, dou
 LidarDescription readLidar(ConfigMap map) {
     LidarDescription lidar;
     lidar.name = map.requiredString("name");
-    lidar.driver = map.requiredChoice("driver", kDrivers);
+    lidar.driver = map.requiredChoice("driver", kLidarDrivers);
+    if (lidar.driver == "livox") lidar.livox = readLivox(map);
     lidar.topicPrefix = map.optionalString("topic_prefix", lidar.topicPrefix);
     lidar.frameId = map.optionalString("frame_id", lidar.frameId);
     lidar.pointsPerSecond =
@@ -113,7 +159,7 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
     }
     const bool simulated = [&] {
         for (const auto& l : rig.lidars)
-            if (l.driver == "sim") return true;
+            if (l.driver == "sim" || l.livox.simulator.enabled) return true;
         for (const auto& i : rig.imus)
             if (i.driver == "sim") return true;
         for (const auto& c : rig.cameras)

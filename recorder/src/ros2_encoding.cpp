@@ -167,22 +167,20 @@ std::vector<uint8_t> encodeCdr(const core::Payload& payload) {
     return std::visit([](const auto& p) { return encodeCdr(*p); }, payload);
 }
 
+namespace {
+
+// One overload per payload type: a type added to core::Payload without a schema fails to compile.
+const Ros2Schema& schemaOf(const core::PointCloud&) { return schemas::pointCloud2(); }
+const Ros2Schema& schemaOf(const core::Imu&) { return schemas::imu(); }
+const Ros2Schema& schemaOf(const core::Image&) { return schemas::image(); }
+const Ros2Schema& schemaOf(const core::CompressedImage&) { return schemas::compressedImage(); }
+const Ros2Schema& schemaOf(const core::CameraInfo&) { return schemas::cameraInfo(); }
+const Ros2Schema& schemaOf(const core::LidarStatus&) { return schemas::lidarStatus(); }
+
+}  // namespace
+
 const Ros2Schema& ros2SchemaOf(const core::Payload& payload) {
-    return std::visit(
-        [](const auto& p) -> const Ros2Schema& {
-            using T = std::decay_t<decltype(*p)>;
-            if constexpr (std::is_same_v<T, core::PointCloud>)
-                return schemas::pointCloud2();
-            else if constexpr (std::is_same_v<T, core::Imu>)
-                return schemas::imu();
-            else if constexpr (std::is_same_v<T, core::Image>)
-                return schemas::image();
-            else if constexpr (std::is_same_v<T, core::CompressedImage>)
-                return schemas::compressedImage();
-            else
-                return schemas::cameraInfo();
-        },
-        payload);
+    return std::visit([](const auto& p) -> const Ros2Schema& { return schemaOf(*p); }, payload);
 }
 
 }  // namespace livgm::recorder

@@ -20,9 +20,29 @@ struct Extrinsic {
     std::array<double, 3> rotationRpyDeg{};
 };
 
+// A simulated Avia that the recorder starts in-process, so the livox driver talks to it over
+// real UDP on loopback exactly as it would to the device.
+struct SimulatedAvia {
+    bool enabled = false;
+    std::string ip = "127.0.0.2";  // the device address it binds (<ip>:65000)
+    double initSeconds = 2;        // how long it reports "initialising" before "normal"
+    std::string timeSync = "none";  // the timestamps it sends: none | ptp | gps | pps
+};
+
+// Settings of the livox driver (Livox SDK 1 over UDP).
+struct LivoxSettings {
+    std::string broadcastCode;   // empty: connect to the first device heard
+    std::string hostIp;          // empty: the local address in the device's subnet
+    uint16_t discoveryPort = 55000;
+    std::string returnMode = "single";  // single (first) | strongest | dual | triple
+    bool imu = true;                    // push the built-in IMU at 200 Hz on <prefix>/imu
+    std::string imuFrameId = "livox_imu";
+    SimulatedAvia simulator;
+};
+
 struct LidarDescription {
     std::string name;
-    std::string driver;  // "sim"
+    std::string driver;  // "sim" (analytic, in-process) or "livox"
     std::string topicPrefix = "/livox";
     std::string frameId = "livox_frame";
     double pointsPerSecond = 240000;
@@ -30,6 +50,7 @@ struct LidarDescription {
     double rangeNoiseM = 0.02;
     double maxRangeM = 190;
     Extrinsic extrinsic;
+    LivoxSettings livox;  // driver "livox" only
 };
 
 struct ImuDescription {

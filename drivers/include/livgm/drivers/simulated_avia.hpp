@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// The simulated Avia as apps see it: a Device that speaks Livox SDK 1 on loopback, with the
+// faults a field engineer meets as switches.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "livgm/core/rig_description.hpp"
+#include "livgm/drivers/device.hpp"
+
+namespace livgm::drivers {
+
+struct SimulatedAviaSpec {
+    std::string name = "avia-sim";
+    std::string ip = "127.0.0.2";  // binds <ip>:65000
+    std::string broadcastCode = "SIMAVIA00000001";
+    std::string hostIp = "127.0.0.1";  // where broadcasts go
+    uint16_t discoveryPort = 55000;
+    std::string returnMode = "single";  // until the host sets one: single | dual | triple
+    double initSeconds = 2;
+    std::string timeSync = "none";  // none | ptp | gps | pps
+    bool allowNonLoopback = false;
+    std::chrono::milliseconds hostTimeout{5000};
+    core::Extrinsic extrinsic;
+    double rangeNoiseM = 0.02;
+};
+
+class SimulatedAvia : public Device {
+public:
+    virtual void setErrorState(bool error) = 0;
+    virtual void setTimeSyncLost(bool lost) = 0;
+    virtual bool hostConnected() const = 0;
+    virtual bool sampling() const = 0;
+};
+
+// The spec is checked here: a bad address or code is an InvalidInput error that says so.
+core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
+                                                                 const core::WorldDescription& world,
+                                                                 core::Stamp worldOrigin);
+
+}  // namespace livgm::drivers

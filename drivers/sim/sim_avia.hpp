@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// SimAvia: a simulated Livox Avia that speaks Livox SDK 1 on real UDP sockets, so any SDK 1
+// host (ours or the vendor's) can connect to it: broadcasts, handshake, commands, heartbeat
+// states, and points and IMU at the device's real rates, measured in the analytic world.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "../livox/commands.hpp"
+#include "../livox/control_frame.hpp"
+#include "../livox/data_packet.hpp"
+#include "../net/udp_socket.hpp"
+#include "avia_scan_model.hpp"
+#include "livgm/drivers/simulated_avia.hpp"
+
+namespace livgm::drivers::sim {
+
+struct SimAviaOptions {
+    std::string name = "avia-sim";
+    uint32_t ip = 0x7F000002;                      // binds <ip>:65000
+    std::string broadcastCode = "SIMAVIA00000001";  // 15 characters
+    net::Endpoint host{0x7F000001, livox::kDiscoveryPort};  // where broadcasts go
+    livox::ReturnMode returnMode = livox::ReturnMode::First;  // until the host sets one
+    double initSeconds = 2;
+    livox::TimestampType timeSync = livox::TimestampType::NoSync;
+    // Without this, the simulator refuses to send anywhere but 127.0.0.0/8.
+    bool allowNonLoopback = false;
+    // How long the device waits for a heartbeat before it drops the host and broadcasts again.
+    std::chrono::milliseconds hostTimeout{5000};
+    core::Extrinsic extrinsic;
+    double rangeNoiseM = 0.02;
+};
+
+// Thread-safe: the fault controls may be called from any thread while it runs.
+class SimAvia final : public SimulatedAvia {
+public:
+    SimAvia(SimAviaOptions options, std::shared_ptr<const AnalyticWorld> world);
+    ~SimAvia() override;
+
+    const std::string& name() const override { return options_.name; }
+    core::Status configure(core::Bus& bus) override;  // binds the sockets; publishes nothing
+    core::Status start() override;
+    core::Status stop() override;
+    DeviceState state() const override { return state_.load(); }
+    std::map<std::string, uint64_t> counters() const override;
+
+    // Faults a field engineer meets, for tests.
+    void setErrorState(bool error) override { errorState_ = error; }
+    void setTimeSyncLost(bool lost) override { timeSyncLost_ = lost; }
+    bool hostConnected() const override { return connected_.load(); }
+    bool sampling() const override { return sampling_.load(); }
+
+private:
+    void controlLoop();
+    void dataLoop();
+    void handleCommand(const livox::ControlFrame& frame, const net::Endpoint& from);
+    void sendAck(const livox::ControlFrame& request, std::vector<uint8_t> payload, const net::Endpoint& to);
+    livox::WorkState workState() const;
+    uint32_t statusWord() const;
+    void sendPoints(core::Stamp packetStart);
+    void sendImu(core::Stamp t);
+    void stamp(livox::PacketHeader& header, core::Stamp t) const;
+    bool mayReach(uint32_t address) const;
+
+    const SimAviaOptions options_;
+    AviaScanModel model_;
+    std::atomic<DeviceState> state_{DeviceState::Unconfigured};
+    std::atomic<bool> stop_{false};
+    std::thread control_, data_;
+    net::UdpSocket commandSocket_, dataSocket_;
+    const core::Stamp powerOn_;
+
+    mutable std::mutex mutex_;  // guards the host session below
+    net::Endpoint hostData_, hostImu_, hostCommand_;
+    std::chrono::steady_clock::time_point connectedAt_{}, lastHeartbeat_{};
+    uint8_t returnMode_;
+    bool spherical_ = false;
+    bool imuOn_ = false;
+    uint16_t broadcastSequence_ = 0;
+
+    std::atomic<bool> connected_{false};
+    std::atomic<bool> sampling_{false};
+    std::atomic<bool> errorState_{false};
+    std::atomic<bool> timeSyncLost_{false};
+    std::atomic<uint64_t> broadcasts_{0}, packets_{0}, imuPackets_{0}, commands_{0}, badFrames_{0};
+    uint64_t shot_ = 0;  // data thread only
+};
+
+}  // namespace livgm::drivers::sim
+
+namespace livgm::drivers {
+
+// For the factory: a simulated Avia in a world other drivers share.
+core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
+                                                                 std::shared_ptr<const sim::AnalyticWorld> world);
+
+}  // namespace livgm::drivers
