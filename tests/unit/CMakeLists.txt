@@ -21,5 +21,5 @@ livgm_unit_tests(livgm_recorder_tests
 target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
-    SOURCES drivers/sim_devices_test.cpp
+    SOURCES drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp drivers/sim_devices_test.cpp
     LIBS livgm_drivers Eigen3::Eigen)
