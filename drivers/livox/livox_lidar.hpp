@@ -36,6 +36,9 @@ public:
 
     // The connection as the I/O thread last saw it, for tests and status.
     bool isStreaming() const { return streaming_.load(); }
+    // The local ports the handshake announces (valid after configure).
+    uint16_t commandPort() const { return commandSocket_.local().port; }
+    uint16_t dataPort() const { return dataSocket_.local().port; }
 
 private:
     enum class Link { Listening, Handshaking, Configuring, WaitingNormal, Streaming };

@@ -23,3 +23,8 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp drivers/sim_devices_test.cpp
     LIBS livgm_drivers Eigen3::Eigen)
+
+# Drivers against their simulated devices over real loopback sockets.
+livgm_unit_tests(livgm_livox_link_tests
+    SOURCES ../integration/livox_link_test.cpp
+    LIBS livgm_drivers Eigen3::Eigen)
