@@ -8,6 +8,10 @@ add_test(NAME cli_bad_input_and_help
 add_test(NAME module_boundaries
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/module_boundaries.sh ${PROJECT_SOURCE_DIR})
 
+# hw/rigs/sim.yaml binds fixed loopback ports (the Avia's 65000, discovery 55000), so the tests
+# that record it take turns.
+set_tests_properties(cli_bad_input_and_help PROPERTIES RESOURCE_LOCK sim_rig_ports)
+
 find_program(NODE node)
 if(NOT NODE)
     message(WARNING "node not found: the interop tests are not registered (run scripts/bootstrap)")
@@ -19,6 +23,10 @@ foreach(compression zstd lz4 none)
                 ${PROJECT_SOURCE_DIR}/hw/rigs/sim.yaml ${compression}
                 ${CMAKE_CURRENT_BINARY_DIR}/work/interop_${compression})
 endforeach()
+set_tests_properties(interop_mcap_zstd interop_mcap_lz4 interop_mcap_none PROPERTIES RESOURCE_LOCK sim_rig_ports)
+add_test(NAME livox_faults_end_to_end
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/livox_faults.sh $<TARGET_FILE:livgm>
+            ${CMAKE_CURRENT_BINARY_DIR}/work/livox_faults)
 add_test(NAME interop_cdr_golden_oracle
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/make_cdr_golden.mjs --check
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/recorder/golden)

@@ -14,7 +14,9 @@ core::Result<std::shared_ptr<DiscoveryListener>> DiscoveryListener::forPort(uint
     static std::map<uint16_t, std::weak_ptr<DiscoveryListener>> listeners;
     std::lock_guard lock(mutex);
     if (auto existing = listeners[port].lock()) return existing;
-    auto socket = net::UdpSocket::bind({0, port}, true);
+    // No SO_REUSEADDR: a second listener (another livgm, the vendor driver) would silently take
+    // half the broadcasts, so it must fail loudly instead.
+    auto socket = net::UdpSocket::bind({0, port});
     if (!socket.isOk()) return socket.status();
     std::shared_ptr<DiscoveryListener> listener(new DiscoveryListener(std::move(socket).value()));
     listeners[port] = listener;

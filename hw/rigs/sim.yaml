@@ -11,21 +11,31 @@ world:
   seed: 1
 
 lidars:
+  # The livox driver talks Livox SDK 1 over real UDP on loopback to a simulated Avia that the
+  # recorder starts in-process: the same code path as the real device.
   - name: avia
-    driver: sim
-    topic_prefix: /livox       # publishes /livox/lidar
+    driver: livox
+    topic_prefix: /livox       # publishes /livox/lidar, /livox/imu and /livox/status
     frame_id: livox_frame
-    points_per_second: 240000  # the Avia's single-return rate
+    broadcast_code: "SIMAVIA00000001"
+    discovery_port: 55000
+    return_mode: single        # single | strongest | dual | triple
+    imu: true                  # the Avia's built-in BMI088 at 200 Hz on /livox/imu
+    imu_frame_id: livox_imu
     scan_period_ms: 100
     range_noise_m: 0.02
-    max_range_m: 190
     extrinsic: {translation: [0, 0, 0], rotation_rpy_deg: [0, 0, 0]}
+    simulator:
+      ip: 127.0.0.2            # the simulated device binds 127.0.0.2:65000
+      init_seconds: 1
+      time_sync: none          # none | ptp | gps | pps
 
 imus:
-  - name: avia_imu
+  # The external IMU of the rig (on CAN on the real rig), simulated.
+  - name: imu
     driver: sim
-    topic: /livox/imu
-    frame_id: livox_imu
+    topic: /imu/data
+    frame_id: imu
     rate_hz: 200
     gyro_noise_density: 0.00016   # rad/s/sqrt(Hz), BMI088-like
     accel_noise_density: 0.0016   # m/s^2/sqrt(Hz)

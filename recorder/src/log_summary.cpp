@@ -3,6 +3,8 @@
 
 #include <map>
 
+#include "livgm/recorder/ros2_encoding.hpp"
+
 namespace livgm::recorder {
 
 double TopicSummary::rateHz() const {
@@ -11,18 +13,69 @@ double TopicSummary::rateHz() const {
            static_cast<double>(lastStampNs - firstStampNs);
 }
 
+namespace {
+
+const char* syncName(uint8_t source) {
+    static const char* kNames[] = {"none", "PTP", "GPS", "PPS", "abnormal (source lost)"};
+    return source < 5 ? kNames[source] : "unknown";
+}
+
+// Appends what changed between two consecutive status messages of one device.
+void noteChanges(DeviceHealth& d, const core::LidarStatus* before, const core::LidarStatus& now) {
+    const int64_t t = now.header.stamp.nanoseconds();
+    const auto changed = [&](auto field) { return !before || before->*field != now.*field; };
+    if (changed(&core::LidarStatus::connected)) {
+        const bool lost = before && now.reconnects > before->reconnects;
+        d.events.push_back({t, now.connected ? "connected"
+                               : lost        ? "CONNECTION LOST: no heartbeat reply"
+                               : before      ? "disconnected: the driver stopped"
+                                             : "waiting for the device"});
+    }
+    if (changed(&core::LidarStatus::workState) && now.workState == 4) {
+        d.events.push_back({t, "ERROR state reported by the device"});
+    } else if (before && before->workState == 4 && now.workState != 4) {
+        d.events.push_back({t, "left the error state"});
+    }
+    if (changed(&core::LidarStatus::timeSyncSource)) {
+        d.events.push_back({t, std::string(now.timeSyncSource == 4 ? "TIME SYNC LOST: " : "time sync: ") +
+                                   syncName(now.timeSyncSource)});
+    }
+    if (changed(&core::LidarStatus::systemStatus) && now.systemStatus > 0) {
+        d.events.push_back({t, now.systemStatus == 2 ? "system status: error" : "system status: warning"});
+    }
+    if (before && now.lostPackets > before->lostPackets) {
+        d.events.push_back({t, std::to_string(now.lostPackets - before->lostPackets) + " packets lost"});
+    }
+    d.device = now.device;
+    d.reconnects = now.reconnects;
+    d.lostPackets = now.lostPackets;
+    d.malformedDatagrams = now.malformedDatagrams;
+    d.strangerDatagrams = now.strangerDatagrams;
+    d.timeSyncSource = now.timeSyncSource;
+}
+
+}  // namespace
+
 LogSummary summarizeLog(const std::string& path) {
     LogSummary summary;
     summary.path = path;
     std::map<uint16_t, size_t> byChannel;
     std::map<uint16_t, std::string> schemaNames;
     std::map<uint16_t, uint64_t> counted;
+    std::map<uint16_t, size_t> statusChannels;  // channel -> index in summary.devices
+    std::map<uint16_t, core::LidarStatus> lastStatus;
 
     ScanCallbacks callbacks;
     callbacks.onSchema = [&](const SchemaRecord& s) { schemaNames[s.id] = s.name; };
     callbacks.onChannel = [&](const ChannelRecord& c) {
         byChannel[c.id] = summary.topics.size();
         summary.topics.push_back({.topic = c.topic, .schema = schemaNames[c.schemaId]});
+        if (schemaNames[c.schemaId] == "livgm_msgs/msg/LidarStatus") {
+            statusChannels[c.id] = summary.devices.size();
+            DeviceHealth device;
+            device.topic = c.topic;
+            summary.devices.push_back(std::move(device));
+        }
     };
     callbacks.onMessage = [&](const MessageView& m) {
         ++counted[m.channelId];
@@ -38,6 +91,13 @@ LogSummary summarizeLog(const std::string& path) {
         }
         ++t.messages;
         t.bytes += m.data.size();
+        if (const auto it = statusChannels.find(m.channelId); it != statusChannels.end()) {
+            if (const auto status = decodeLidarStatus(m.data)) {
+                const auto last = lastStatus.find(m.channelId);
+                noteChanges(summary.devices[it->second], last == lastStatus.end() ? nullptr : &last->second, *status);
+                lastStatus[m.channelId] = *status;
+            }
+        }
     };
     summary.scan = scanMcapFile(path, callbacks);
 

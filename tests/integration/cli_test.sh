@@ -39,13 +39,13 @@ expect 2 "not an MCAP file" "$livgm" log info "$work/notes.txt"
 expect 2 "empty" "$livgm" log info "$work/empty.mcap"
 expect 2 "cannot open" "$livgm" log info "$work/missing.mcap"
 
-log=$("$livgm" record --rig "$src/hw/rigs/sim.yaml" --duration 1500ms --out "$work/rec" 2>/dev/null)
+log=$("$livgm" record --rig "$src/hw/rigs/sim.yaml" --duration 3s --out "$work/rec" 2>/dev/null)
 expect 0 "health: complete" "$livgm" log info "$log"
 expect 0 '"health": "complete"' "$livgm" log info --json "$log"
 size=$(stat -c %s "$log")
-head -c $((size * 6 / 10)) "$log" >"$work/cut.mcap"
+head -c $((size * 8 / 10)) "$log" >"$work/cut.mcap"
 expect 1 "health: truncated: the file ends inside a" "$livgm" log info "$work/cut.mcap"
-expect 1 '/livox/imu +sensor_msgs/msg/Imu +[1-9][0-9]*' "$livgm" log info "$work/cut.mcap"
+expect 1 '/imu/data +sensor_msgs/msg/Imu +[1-9][0-9]*' "$livgm" log info "$work/cut.mcap"
 expect 1 '"health": "truncated"' "$livgm" log info --json "$work/cut.mcap"
 
 # Bad rig files and arguments.
@@ -56,6 +56,26 @@ expect 2 "typo.yaml:$line: imus\[0\].rate_hzz: unknown key \(did you mean 'rate_
 expect 2 "cannot open" "$livgm" record --rig "$work/nope.yaml" --out "$work/rec"
 expect 2 "not a duration" "$livgm" record --rig "$src/hw/rigs/sim.yaml" --duration soon --out "$work/rec"
 expect 2 "not one of zstd, lz4, none" "$livgm" record --rig "$src/hw/rigs/sim.yaml" --compression bz2 --out "$work/rec"
+sed 's/broadcast_code: "SIMAVIA00000001"/broadcast_code: "SHORT"/' "$src/hw/rigs/sim.yaml" >"$work/code.yaml"
+expect 2 "lidars\[0\].broadcast_code: a broadcast code has 15 characters" "$livgm" record --rig "$work/code.yaml" --out "$work/rec"
+sed 's/ip: 127.0.0.2 /ip: 127.0.0.256 /' "$src/hw/rigs/sim.yaml" >"$work/ip.yaml"
+expect 2 "simulator.ip: '127.0.0.256' is not an IPv4 address" "$livgm" record --rig "$work/ip.yaml" --out "$work/rec"
+
+# The simulated Avia as its own process.
+expect 0 "--broadcast-code" "$livgm" sim avia --help
+expect 2 "--ip is required" "$livgm" sim avia
+expect 2 "15 characters" "$livgm" sim avia --ip 127.0.0.70 --broadcast-code ABC
+expect 2 "not an IPv4 address" "$livgm" sim avia --ip 127.0.0.999
+expect 2 "only to loopback" "$livgm" sim avia --ip 127.0.0.70 --host 192.0.2.1 --duration 1s
+expect 0 "broadcasts: [1-9]" "$livgm" sim avia --ip 127.0.0.70 --discovery-port 56300 --duration 1500ms
+
+# A port already taken is a clear error, not a silent half-working recording.
+python3 -c 'import socket,time; s=socket.socket(socket.AF_INET,socket.SOCK_DGRAM); s.bind(("0.0.0.0",56301)); time.sleep(6)' &
+holder=$!
+sleep 0.5
+printf 'rig: taken\nlidars:\n  - name: avia\n    driver: livox\n    discovery_port: 56301\n' >"$work/taken.yaml"
+expect 1 "cannot bind UDP 0.0.0.0:56301: Address already in use" "$livgm" record --rig "$work/taken.yaml" --duration 1s --out "$work/rec"
+kill $holder 2>/dev/null
 
 # Session layout (DESIGN.md §6).
 session=$(dirname "$log")

@@ -22,10 +22,28 @@ struct TopicSummary {
     double rateHz() const;
 };
 
+// What the status topic of a device said over the log: its last counters and the moments its
+// health changed (connection, error state, time-sync source).
+struct DeviceHealth {
+    std::string topic;
+    std::string device;
+    uint64_t reconnects = 0;
+    uint64_t lostPackets = 0;
+    uint64_t malformedDatagrams = 0;
+    uint64_t strangerDatagrams = 0;
+    uint8_t timeSyncSource = 0;
+    struct Event {
+        int64_t stampNs;
+        std::string what;
+    };
+    std::vector<Event> events;
+};
+
 struct LogSummary {
     std::string path;
     ScanReport scan;
     std::vector<TopicSummary> topics;  // in channel order
+    std::vector<DeviceHealth> devices;  // one per status topic
     // Set when the file's Statistics disagree with what was read (a writer bug or damage).
     std::string statisticsMismatch;
 };
