@@ -174,9 +174,10 @@ TEST(DeviceFactory, BuildsEveryDeviceOfTheSimulatedRig) {
     ASSERT_TRUE(rig.isOk());
     const auto devices = createDevices(rig.value());
     ASSERT_TRUE(devices.isOk()) << devices.status().message();
-    ASSERT_EQ(devices->size(), 3u);
-    EXPECT_EQ(devices.value()[0]->name(), "avia");
-    EXPECT_EQ(devices.value()[2]->name(), "camera");
+    // The simulated Avia comes before its livox driver, so it is up when the driver listens.
+    std::vector<std::string> names;
+    for (const auto& d : devices.value()) names.push_back(d->name());
+    EXPECT_EQ(names, (std::vector<std::string>{"avia-sim", "avia", "imu", "camera"}));
 }
 
 }  // namespace livgm::drivers::sim
