@@ -6,6 +6,6 @@ set -euo pipefail
 livgm=$1 rig=$2 compression=$3 work=$4
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
-log=$("$livgm" record --rig "$rig" --duration 2s --out "$work" --compression "$compression")
+log=$("$livgm" record --rig "$rig" --duration 4s --out "$work" --compression "$compression")
 "$livgm" log info "$log"
 node "$here/check_mcap.mjs" "$log" --expect-topics /livox/lidar,/livox/imu,/livox/status,/imu/data,/camera/image_raw,/camera/camera_info
