@@ -30,3 +30,13 @@ add_test(NAME livox_faults_end_to_end
 add_test(NAME interop_cdr_golden_oracle
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/make_cdr_golden.mjs --check
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/recorder/golden)
+
+# The libFuzzer targets need Debian's clang; scripts/bootstrap installs it.
+find_program(CLANGXX clang++)
+if(CLANGXX)
+    add_test(NAME fuzz_livox_parsers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 30 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # Alone: it keeps a core busy, and the loopback tests measure real-time streams.
+    set_tests_properties(fuzz_livox_parsers PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+else()
+    message(WARNING "clang++ not found: the fuzz test is not registered (run scripts/bootstrap)")
+endif()

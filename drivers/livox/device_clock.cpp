@@ -36,10 +36,12 @@ core::Stamp DeviceClock::toRig(TimestampType type, int64_t deviceNs, core::Stamp
 }
 
 uint32_t PacketGapDetector::observe(core::Stamp stamp) {
+    // Longer than this, a gap is a jump of the device's clock (a re-sync), not lost packets.
+    constexpr int64_t kDiscontinuityNs = 10'000'000'000;
     uint32_t lost = 0;
     if (last_ && stamp > *last_) {
         const int64_t gap = (stamp - *last_).count();
-        if (gap * 10 > periodNs_ * 18) {
+        if (gap < kDiscontinuityNs && gap > periodNs_ + periodNs_ * 4 / 5) {
             lost = static_cast<uint32_t>(std::llround(static_cast<double>(gap) / periodNs_) - 1);
         }
     }

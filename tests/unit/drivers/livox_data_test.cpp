@@ -206,6 +206,9 @@ TEST(LivoxLoss, GapsOverOnePointEightPeriodsCountAsLost) {
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(400'000)), 0u);
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(700'000)), 0u);  // 1.75 periods: jitter
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(1'200'000)), 2u);  // 3 periods: 2 missing
+    // A jump of the device clock by hours is a re-sync, not billions of lost packets (found by fuzzing).
+    EXPECT_EQ(gaps.observe(t += std::chrono::hours(5000)), 0u);
+    EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(400'000)), 0u);
 }
 
 TEST(ScanAssembler, CutsScansOnTheRigClockWithPerPointOffsets) {
