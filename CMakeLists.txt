@@ -13,11 +13,16 @@ include(cmake/compiler_options.cmake)
 include(cmake/dependencies.cmake)
 
 option(LIVGM_BUILD_TESTS "Build the GoogleTest suites and register them with ctest" ON)
+option(LIVGM_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 add_subdirectory(core)
 add_subdirectory(drivers)
 add_subdirectory(recorder)
 add_subdirectory(apps)
+
+if(LIVGM_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()
 
 if(LIVGM_BUILD_TESTS)
     enable_testing()

@@ -2,6 +2,7 @@
 #include "livox_lidar.hpp"
 
 #include <poll.h>
+#include <pthread.h>
 #include <spdlog/spdlog.h>
 
 #include <array>
@@ -376,6 +377,7 @@ void LivoxLidar::stopSampling() {
 }
 
 void LivoxLidar::run() {
+    pthread_setname_np(pthread_self(), "livox-io");  // per-thread CPU shows in top -H and bench/
     std::array<uint8_t, 2048> buffer;  // Avia datagrams are at most 1362 bytes
     while (!stopRequested_) {
         std::optional<std::pair<Broadcast, net::Endpoint>> heard;

@@ -9,29 +9,46 @@ int64_t floorDiv(int64_t a, int64_t b) { return a / b - ((a % b != 0) && ((a < 0
 }  // namespace
 
 ScanAssembler::ScanAssembler(core::Duration period, std::string frameId, int lines)
-    : periodNs_(period.count()), frameId_(std::move(frameId)), lines_(lines) {}
+    : periodNs_(period.count()),
+      frameId_(std::move(frameId)),
+      lines_(lines),
+      // A few scans are in flight at once (recorder, live mapping); keep that many buffers.
+      pool_(8, [](core::PointCloud& cloud) {
+          cloud.points.clear();
+          cloud.lostPackets = 0;
+          cloud.header = {};
+      }) {}
 
 void ScanAssembler::startScan(int64_t window) {
-    current_ = std::make_shared<core::PointCloud>();
+    current_ = pool_.acquire();
     current_->header.frameId = frameId_;
-    current_->points.reserve(static_cast<size_t>(periodNs_ / kAviaPointIntervalNs) + 256);
-    window_ = window;
+    // A scan holds about as many points as the last one (dual and triple return: 2x and 3x).
+    current_->points.reserve(std::max(lastScanSize_, static_cast<size_t>(periodNs_ / kAviaPointIntervalNs)) + 256);
+    windowEndNs_ = (window + 1) * periodNs_;
 }
 
 void ScanAssembler::addPacket(core::Stamp packetStamp, std::span<const PacketPoint> points, int64_t spacingNs,
                               uint32_t lostBefore, std::vector<std::shared_ptr<core::PointCloud>>& completed) {
+    if (points.empty()) {
+        if (lostBefore > 0 && current_) current_->lostPackets += lostBefore;
+        return;
+    }
+    const int64_t base = packetStamp.nanoseconds();
     bool lossCounted = false;
-    if (points.empty() && lostBefore > 0 && current_) current_->lostPackets += lostBefore;
     for (const PacketPoint& p : points) {
-        const int64_t t = packetStamp.nanoseconds() + p.record * spacingNs;
-        const int64_t window = floorDiv(t, periodNs_);
-        if (current_ && window != window_) {
-            // A point from an earlier window (clock re-estimated backwards) joins the current
-            // scan rather than reopening a published one.
-            if (window > window_) completed.push_back(std::move(current_)), current_.reset();
+        const int64_t t = base + p.record * spacingNs;
+        // Compare against the window's end; divide only when a new scan starts. A point from an
+        // earlier window (the clock re-estimated backwards) joins the current scan rather than
+        // reopening one already published.
+        if (current_ && t >= windowEndNs_) {
+            lastScanSize_ = current_->points.size();
+            completed.push_back(std::move(current_));
+            current_.reset();
         }
-        if (!current_) startScan(window);
-        if (current_->points.empty()) current_->header.stamp = core::Stamp::fromNanoseconds(t);
+        if (!current_) {
+            startScan(floorDiv(t, periodNs_));
+            current_->header.stamp = core::Stamp::fromNanoseconds(t);
+        }
         if (!lossCounted) current_->lostPackets += lostBefore, lossCounted = true;
         const int64_t offset = std::max<int64_t>(0, t - current_->header.stamp.nanoseconds());
         current_->points.push_back({p.x, p.y, p.z, static_cast<float>(p.reflectivity), p.tag,

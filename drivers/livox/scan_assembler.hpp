@@ -10,6 +10,7 @@
 
 #include "data_packet.hpp"
 #include "livgm/core/messages.hpp"
+#include "livgm/core/recycling_pool.hpp"
 
 namespace livgm::drivers::livox {
 
@@ -33,8 +34,10 @@ private:
     const int64_t periodNs_;
     const std::string frameId_;
     const int lines_;
+    core::RecyclingPool<core::PointCloud> pool_;
     std::shared_ptr<core::PointCloud> current_;
-    int64_t window_ = 0;  // index k of the current scan's window
+    int64_t windowEndNs_ = 0;
+    size_t lastScanSize_ = 0;  // (k + 1) · P for the current scan's window k
 };
 
 }  // namespace livgm::drivers::livox

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/recorder/recorder.hpp"
 
+#include <pthread.h>
 #include <spdlog/spdlog.h>
 
 #include "livgm/recorder/ros2_encoding.hpp"
@@ -72,6 +73,7 @@ Status Recorder::writeOne(const core::Message& message) {
 }
 
 void Recorder::run() {
+    pthread_setname_np(pthread_self(), "recorder");
     auto chunkOpened = std::chrono::steady_clock::now();
     bool failed = false;
     while (!queue_->closedAndEmpty()) {

@@ -41,6 +41,28 @@ TEST(RigDescription, LoadsTheSimulatedRigOfTheReadme) {
     EXPECT_TRUE(rig->hasWorld);
 }
 
+TEST(RigDescription, LoadsTheRealAviaRig) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/avia.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    ASSERT_EQ(rig->lidars.size(), 1u);
+    EXPECT_EQ(rig->lidars[0].driver, "livox");
+    EXPECT_EQ(rig->lidars[0].livox.discoveryPort, 55000);
+    EXPECT_FALSE(rig->lidars[0].livox.simulator.enabled);
+    EXPECT_FALSE(rig->hasWorld);  // a real rig needs no simulated world
+}
+
+TEST(RigDescription, LivoxSettingsAreChecked) {
+    const std::string base = "rig: r\nlidars:\n  - name: a\n    driver: livox\n";
+    EXPECT_NE(errorOf(base + "    return_mode: quad\n").find("'quad' is not one of: single, strongest, dual, triple"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    host_ip: 192.168.1\n").find("host_ip: '192.168.1' is not an IPv4 address"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    discovery_port: 70000\n").find("out of range [1, 65535]"), std::string::npos);
+    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2, speed: 3}\n").find("simulator.speed: unknown key"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2}\n").find("need a 'world:' section"), std::string::npos);
+}
+
 TEST(RigDescription, ATypoInAKeyNamesTheKeyTheLineAndTheLikelyFix) {
     std::string yaml = kMinimalRig;
     yaml.replace(yaml.find("rate_hz"), 7, "rate_hzz");
