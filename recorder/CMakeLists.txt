@@ -14,6 +14,7 @@ add_library(livgm_recorder STATIC
 # Our own message definitions (msg/*.msg) become string constants, so the schema text stored in
 # every log is exactly the file the interop checks read.
 file(READ msg/LidarStatus.msg LIVGM_LIDAR_STATUS_MSG)
+file(READ msg/ScanInfo.msg LIVGM_SCAN_INFO_MSG)
 configure_file(src/livgm_msgs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp @ONLY)
 target_sources(livgm_recorder PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp)
 target_include_directories(livgm_recorder PUBLIC include PRIVATE src)

@@ -324,11 +324,17 @@ void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::En
 void LivoxLidar::publishScans(std::vector<std::shared_ptr<core::PointCloud>>& scans) {
     for (auto& scan : scans) {
         scan->header.receiveTime = core::rigNow();
+        auto info = std::make_shared<core::ScanInfo>();
+        info->header = scan->header;
+        info->points = static_cast<uint32_t>(scan->points.size());
+        info->packets = scan->packets;
+        info->lostPackets = scan->lostPackets;
         {
             std::lock_guard lock(statusMutex_);
             ++scans_;
         }
         bus_->publish({description_.topicPrefix + "/lidar", std::move(scan)});
+        bus_->publish({description_.topicPrefix + "/scan_info", std::move(info)});
     }
     scans.clear();
 }

@@ -16,6 +16,7 @@ ScanAssembler::ScanAssembler(core::Duration period, std::string frameId, int lin
       pool_(8, [](core::PointCloud& cloud) {
           cloud.points.clear();
           cloud.lostPackets = 0;
+          cloud.packets = 0;
           cloud.header = {};
       }) {}
 
@@ -49,7 +50,7 @@ void ScanAssembler::addPacket(core::Stamp packetStamp, std::span<const PacketPoi
             startScan(floorDiv(t, periodNs_));
             current_->header.stamp = core::Stamp::fromNanoseconds(t);
         }
-        if (!lossCounted) current_->lostPackets += lostBefore, lossCounted = true;
+        if (!lossCounted) current_->lostPackets += lostBefore, ++current_->packets, lossCounted = true;
         const int64_t offset = std::max<int64_t>(0, t - current_->header.stamp.nanoseconds());
         current_->points.push_back({p.x, p.y, p.z, static_cast<float>(p.reflectivity), p.tag,
                                     static_cast<uint8_t>(p.record % lines_), static_cast<uint32_t>(offset)});

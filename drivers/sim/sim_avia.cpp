@@ -275,6 +275,7 @@ void SimAvia::sendPoints(core::Stamp start) {
             }
         }
     }
+    if (uint32_t drop = toDrop_.load(); drop > 0 && toDrop_.compare_exchange_strong(drop, drop - 1)) return;
     if (mayReach(to.address) && dataSocket_.sendTo(to, packet).isOk()) ++packets_;
 }
 

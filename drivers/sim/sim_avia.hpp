@@ -50,6 +50,7 @@ public:
     // Faults a field engineer meets, for tests.
     void setErrorState(bool error) override { errorState_ = error; }
     void setTimeSyncLost(bool lost) override { timeSyncLost_ = lost; }
+    void dropPointPackets(uint32_t count) override { toDrop_ += count; }
     bool hostConnected() const override { return connected_.load(); }
     bool sampling() const override { return sampling_.load(); }
 
@@ -85,6 +86,7 @@ private:
     std::atomic<bool> sampling_{false};
     std::atomic<bool> errorState_{false};
     std::atomic<bool> timeSyncLost_{false};
+    std::atomic<uint32_t> toDrop_{0};
     std::atomic<uint64_t> broadcasts_{0}, packets_{0}, imuPackets_{0}, commands_{0}, badFrames_{0};
     uint64_t shot_ = 0;  // data thread only
 };

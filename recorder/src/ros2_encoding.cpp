@@ -136,6 +136,15 @@ std::vector<uint8_t> encodeCdr(const core::LidarStatus& s) {
     return w.take();
 }
 
+std::vector<uint8_t> encodeCdr(const core::ScanInfo& info) {
+    CdrWriter w(64);
+    putHeader(w, info.header);
+    w.put<uint32_t>(info.points);
+    w.put<uint32_t>(info.packets);
+    w.put<uint32_t>(info.lostPackets);
+    return w.take();
+}
+
 std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr) {
     CdrReader r(cdr);
     core::LidarStatus s;
@@ -176,6 +185,7 @@ const Ros2Schema& schemaOf(const core::Image&) { return schemas::image(); }
 const Ros2Schema& schemaOf(const core::CompressedImage&) { return schemas::compressedImage(); }
 const Ros2Schema& schemaOf(const core::CameraInfo&) { return schemas::cameraInfo(); }
 const Ros2Schema& schemaOf(const core::LidarStatus&) { return schemas::lidarStatus(); }
+const Ros2Schema& schemaOf(const core::ScanInfo&) { return schemas::scanInfo(); }
 
 }  // namespace
 

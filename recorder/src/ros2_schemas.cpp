@@ -95,6 +95,11 @@ const Ros2Schema& lidarStatus() {
     return s;
 }
 
+const Ros2Schema& scanInfo() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/ScanInfo", scanInfoMsg(), kHeaderDeps);
+    return s;
+}
+
 }  // namespace livgm::recorder::schemas
 
 namespace livgm::recorder {

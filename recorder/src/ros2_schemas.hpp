@@ -12,8 +12,10 @@ const Ros2Schema& image();
 const Ros2Schema& compressedImage();
 const Ros2Schema& cameraInfo();
 const Ros2Schema& lidarStatus();
+const Ros2Schema& scanInfo();
 
 // The text of recorder/msg/LidarStatus.msg, generated at build time.
 const char* lidarStatusMsg();
+const char* scanInfoMsg();
 
 }  // namespace livgm::recorder::schemas

@@ -63,6 +63,7 @@ bool waitFor(const std::function<bool()>& condition, std::chrono::milliseconds l
 
 struct Collected {
     std::vector<std::shared_ptr<const core::PointCloud>> scans;
+    std::vector<std::shared_ptr<const core::ScanInfo>> scanInfo;
     std::vector<std::shared_ptr<const core::Imu>> imu;
     std::vector<std::shared_ptr<const core::LidarStatus>> status;
 };
@@ -72,6 +73,7 @@ Collected drain(core::MessageQueue& queue, const std::string& prefix = "/livox")
     while (auto m = queue.pop(0ms)) {
         if (m->topic == prefix + "/lidar") c.scans.push_back(std::get<std::shared_ptr<const core::PointCloud>>(m->payload));
         if (m->topic == prefix + "/imu") c.imu.push_back(std::get<std::shared_ptr<const core::Imu>>(m->payload));
+        if (m->topic == prefix + "/scan_info") c.scanInfo.push_back(std::get<std::shared_ptr<const core::ScanInfo>>(m->payload));
         if (m->topic == prefix + "/status") c.status.push_back(std::get<std::shared_ptr<const core::LidarStatus>>(m->payload));
     }
     return c;
@@ -247,6 +249,36 @@ TEST(LivoxLink, GarbageAndStrangersAreCountedAndDropped) {
     std::this_thread::sleep_for(200ms);
     EXPECT_GT(driver.counters().at("packets"), packets);
     ASSERT_TRUE(driver.stop().isOk());
+}
+
+TEST(LivoxLink, LostPacketsAreCountedPerScanAndNeverZeroFilled) {
+    const auto a = addressesFor(9);
+    auto sim = makeSim(a, "3JEDJ0000000009", walkingWorld());
+    core::Bus bus;
+    auto queue = bus.subscribe("test", 100000);
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000009"));
+    ASSERT_TRUE(driver.configure(bus).isOk());
+    ASSERT_TRUE(driver.start().isOk());
+    ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
+    std::this_thread::sleep_for(300ms);
+    sim->dropPointPackets(5);  // a lossy cable: 2 ms of points never arrive
+    std::this_thread::sleep_for(600ms);
+    ASSERT_TRUE(driver.stop().isOk());
+    const auto c = drain(*queue);
+    ASSERT_EQ(c.scanInfo.size(), c.scans.size());
+    uint32_t lost = 0;
+    for (size_t i = 0; i < c.scans.size(); ++i) {
+        EXPECT_EQ(c.scanInfo[i]->header.stamp, c.scans[i]->header.stamp);
+        EXPECT_EQ(c.scanInfo[i]->points, c.scans[i]->points.size());
+        if (c.scanInfo[i]->lostPackets == 0) continue;
+        lost += c.scanInfo[i]->lostPackets;
+        // The scan with the hole has 5 packets' worth of points fewer: nothing was invented.
+        EXPECT_NEAR(static_cast<double>(c.scans[i]->points.size()), 24000 - 5 * 96, 200);
+        for (const auto& p : c.scans[i]->points) ASSERT_FALSE(p.x == 0 && p.y == 0 && p.z == 0);
+    }
+    EXPECT_EQ(lost, 5u);
+    EXPECT_EQ(driver.counters().at("lost_packets"), 5u);
+    EXPECT_EQ(c.status.back()->lostPackets, 5u);
 }
 
 TEST(LivoxLink, DeviceErrorAndLostTimeSyncShowOnTheStatusTopic) {

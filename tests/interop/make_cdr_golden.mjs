@@ -37,6 +37,9 @@ const point = (x, y, z, intensity, tag, line, t) => [...f32(x, y, z, intensity),
 const field = (name, offset, datatype) => ({ name, offset, datatype, count: 1 });
 
 const golden = {
+  scan_info: [ownType("ScanInfo.msg"), {
+    header: { ...header, frame_id: "livox_frame" }, points: 23998, packets: 250, lost_packets: 2,
+  }],
   lidar_status: [ownType("LidarStatus.msg"), {
     header: { ...header, frame_id: "livox_frame" },
     device: "3JEDJ0000000001", connected: true, work_state: 1, init_progress: 0,

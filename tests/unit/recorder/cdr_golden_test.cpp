@@ -96,6 +96,13 @@ core::LidarStatus goldenStatus() {
 
 TEST(CdrGolden, LidarStatus) { EXPECT_EQ(encodeCdr(goldenStatus()), golden("lidar_status")); }
 
+TEST(CdrGolden, ScanInfo) {
+    core::ScanInfo info;
+    info.header = header("livox_frame");
+    info.points = 23998, info.packets = 250, info.lostPackets = 2;
+    EXPECT_EQ(encodeCdr(info), golden("scan_info"));
+}
+
 TEST(CdrDecode, LidarStatusReadsBackWhatWasWritten) {
     const auto bytes = encodeCdr(goldenStatus());
     const auto back = decodeLidarStatus(bytes);

@@ -33,6 +33,7 @@ struct LidarPoint {
 struct PointCloud {
     Header header;
     std::vector<LidarPoint> points;
+    uint32_t packets = 0;      // datagrams the points came in (0 when not from packets)
     uint32_t lostPackets = 0;  // gaps the driver saw while assembling this scan
 };
 
@@ -107,10 +108,19 @@ struct LidarStatus {
     uint64_t reconnects = 0;
 };
 
+// How one scan was assembled: published beside each scan with the same stamp.
+struct ScanInfo {
+    Header header;
+    uint32_t points = 0;
+    uint32_t packets = 0;
+    uint32_t lostPackets = 0;  // packets missing inside or just before this scan
+};
+
 // What the bus carries: a topic and one immutable, shared payload.
 using Payload = std::variant<std::shared_ptr<const PointCloud>, std::shared_ptr<const Imu>,
                              std::shared_ptr<const Image>, std::shared_ptr<const CompressedImage>,
-                             std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>>;
+                             std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>,
+                             std::shared_ptr<const ScanInfo>>;
 
 struct Message {
     std::string topic;

@@ -31,6 +31,8 @@ class SimulatedAvia : public Device {
 public:
     virtual void setErrorState(bool error) = 0;
     virtual void setTimeSyncLost(bool lost) = 0;
+    // Measures but does not send the next `count` point packets, as a lossy link would.
+    virtual void dropPointPackets(uint32_t count) = 0;
     virtual bool hostConnected() const = 0;
     virtual bool sampling() const = 0;
 };

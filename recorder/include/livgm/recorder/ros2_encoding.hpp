@@ -26,6 +26,7 @@ std::vector<uint8_t> encodeCdr(const core::Image& image);
 std::vector<uint8_t> encodeCdr(const core::CompressedImage& image);
 std::vector<uint8_t> encodeCdr(const core::CameraInfo& info);
 std::vector<uint8_t> encodeCdr(const core::LidarStatus& status);
+std::vector<uint8_t> encodeCdr(const core::ScanInfo& info);
 std::vector<uint8_t> encodeCdr(const core::Payload& payload);
 
 // Our own status messages are read back by `livgm log info`; empty for a malformed payload.
