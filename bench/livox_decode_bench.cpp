@@ -60,7 +60,7 @@ void decodeAndAssemble(benchmark::State& state, uint8_t dataType) {
             deviceTimeNs(header, ns);
             // Received 1 ms after measurement, on a host clock far from the device's.
             const auto received = livgm::core::Stamp::fromNanoseconds(hostEpoch + ns + shift + 1'000'000);
-            const auto stamp = clock.toRig(header.timestampType, ns + shift, received);
+            const auto stamp = clock.toRig(header.timestampType, ns + shift, received).value();
             assembler.addPacket(stamp, points, kAviaPointIntervalNs, gaps.observe(stamp), scans);
             total += static_cast<int64_t>(points.size());
         }

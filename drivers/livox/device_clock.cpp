@@ -9,7 +9,11 @@ namespace {
 constexpr int64_t kSecond = 1'000'000'000;
 }
 
-core::Stamp DeviceClock::toRig(TimestampType type, int64_t deviceNs, core::Stamp received) {
+std::optional<core::Stamp> DeviceClock::toRig(TimestampType type, int64_t deviceNs, core::Stamp received) {
+    constexpr int64_t kLargest = int64_t{1} << 62;
+    if (deviceNs < 0 || deviceNs > kLargest || (type == TimestampType::Pps && deviceNs >= 2 * kSecond)) {
+        return std::nullopt;
+    }
     if (type != lastType_) offsetNs_.reset();
     switch (type) {
         case TimestampType::Ptp:  // the PTP master's time scale is the rig clock

@@ -15,7 +15,9 @@ namespace livgm::drivers::livox {
 // Thread-bound: the driver's I/O thread.
 class DeviceClock {
 public:
-    core::Stamp toRig(TimestampType type, int64_t deviceNs, core::Stamp received);
+    // Empty for a time no device sends: a PPS counter past 2 s, or a count beyond 2^62 ns
+    // (146 years), which the arithmetic here could not hold.
+    std::optional<core::Stamp> toRig(TimestampType type, int64_t deviceNs, core::Stamp received);
 
     // Forgets the offset estimate: after a reconnect the device may have restarted its clock.
     void reset() { offsetNs_.reset(), ++resets_; }

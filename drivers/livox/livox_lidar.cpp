@@ -288,7 +288,13 @@ void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::En
         if (error == PacketError::UnknownDataType) ++unknownDataType_;
         return;
     }
-    const core::Stamp stamp = clock_.toRig(header.timestampType, deviceNs, received);
+    const auto mapped = clock_.toRig(header.timestampType, deviceNs, received);
+    if (!mapped) {
+        std::lock_guard lock(statusMutex_);
+        ++status_.malformedDatagrams;
+        return;
+    }
+    const core::Stamp stamp = *mapped;
     updateStatus([&](core::LidarStatus& s) {
         s.connected = true;
         s.statusWord = header.statusWord;

@@ -41,7 +41,9 @@ void dataPacket(std::span<const uint8_t> d) {
     if (points.size() > records * static_cast<size_t>(returnsPerRecord(header.dataType))) std::abort();
     int64_t ns = 0;
     if (!deviceTimeNs(header, ns)) return;
-    const auto stamp = clock.toRig(header.timestampType, ns, livgm::core::Stamp::fromNanoseconds(1'797'000'000'000'000'000));
+    const auto mapped = clock.toRig(header.timestampType, ns, livgm::core::Stamp::fromNanoseconds(1'797'000'000'000'000'000));
+    if (!mapped) return;
+    const auto stamp = *mapped;
     std::vector<std::shared_ptr<livgm::core::PointCloud>> done;
     assembler.addPacket(stamp, points, kAviaPointIntervalNs, gaps.observe(stamp), done);
     (void)StatusWord::decode(header.statusWord);

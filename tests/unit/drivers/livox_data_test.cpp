@@ -183,10 +183,13 @@ TEST(LivoxTime, PpsCounterWrapsOntoWholeSeconds) {
     const int64_t second = 1'797'168'301'000'000'000;
     // Received 2 ms after measurement; the counter restarts at each PPS edge.
     auto t = clock.toRig(TimestampType::Pps, 999'000'000, core::Stamp::fromNanoseconds(second + 999'000'000 + 2'000'000));
-    EXPECT_EQ(t.nanoseconds(), second + 999'000'000);
+    EXPECT_EQ(t->nanoseconds(), second + 999'000'000);
     t = clock.toRig(TimestampType::Pps, 1'000'000, core::Stamp::fromNanoseconds(second + 1'001'000'000 + 2'000'000));
-    EXPECT_EQ(t.nanoseconds(), second + 1'001'000'000);
+    EXPECT_EQ(t->nanoseconds(), second + 1'001'000'000);
     EXPECT_EQ(clock.ppsWraps(), 1u);
+    // A PPS counter never runs past its second; a huge one is a malformed packet (found by fuzzing).
+    EXPECT_FALSE(clock.toRig(TimestampType::Pps, INT64_MAX, core::Stamp::fromNanoseconds(second)).has_value());
+    EXPECT_FALSE(clock.toRig(TimestampType::NoSync, INT64_MAX, core::Stamp::fromNanoseconds(second)).has_value());
 }
 
 TEST(LivoxTime, NoSyncUsesTheLeastDelayedOffset) {
@@ -196,7 +199,7 @@ TEST(LivoxTime, NoSyncUsesTheLeastDelayedOffset) {
     clock.toRig(TimestampType::NoSync, 10'000'000'000, core::Stamp::fromNanoseconds(base + 5'000'000));
     clock.toRig(TimestampType::NoSync, 10'100'000'000, core::Stamp::fromNanoseconds(base + 100'000'000 + 1'000'000));
     const auto t = clock.toRig(TimestampType::NoSync, 10'200'000'000, core::Stamp::fromNanoseconds(base + 203'000'000));
-    EXPECT_EQ(t.nanoseconds(), base + 200'000'000 + 1'000'000);
+    EXPECT_EQ(t->nanoseconds(), base + 200'000'000 + 1'000'000);
 }
 
 TEST(LivoxLoss, GapsOverOnePointEightPeriodsCountAsLost) {
