@@ -2,11 +2,11 @@ include(GoogleTest)
 
 # One test executable per module; each links only the module under test (and core).
 function(livgm_unit_tests name)
-    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE LIVGM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 livgm_unit_tests(livgm_core_tests
@@ -21,10 +21,13 @@ livgm_unit_tests(livgm_recorder_tests
 target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
-    SOURCES drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp drivers/sim_devices_test.cpp
+    SOURCES drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp
+            drivers/sim_devices_test.cpp
     LIBS livgm_drivers Eigen3::Eigen)
 
-# Drivers against their simulated devices over real loopback sockets.
+# Drivers against their simulated devices over real loopback sockets. Label "realtime": they
+# need the simulated Avia to generate its full 240 000 points/s, which sanitized builds cannot.
 livgm_unit_tests(livgm_livox_link_tests
     SOURCES ../integration/livox_link_test.cpp
-    LIBS livgm_drivers Eigen3::Eigen)
+    LIBS livgm_drivers Eigen3::Eigen
+    LABELS realtime)
