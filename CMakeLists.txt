@@ -16,6 +16,7 @@ option(LIVGM_BUILD_TESTS "Build the GoogleTest suites and register them with cte
 option(LIVGM_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 add_subdirectory(core)
+add_subdirectory(sim)
 add_subdirectory(drivers)
 add_subdirectory(recorder)
 add_subdirectory(apps)

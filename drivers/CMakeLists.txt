@@ -15,7 +15,6 @@ add_library(livgm_drivers STATIC
     livox/scan_assembler.cpp
     livox/status_word.cpp
     net/udp_socket.cpp
-    sim/analytic_world.cpp
     sim/avia_scan_model.cpp
     sim/sim_avia.cpp
     sim/sim_camera.cpp
@@ -23,4 +22,4 @@ add_library(livgm_drivers STATIC
     sim/sim_lidar.cpp
 )
 target_include_directories(livgm_drivers PUBLIC include)
-target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog)
+target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE livgm_sim Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog)

@@ -100,6 +100,8 @@ ImuDescription readImu(ConfigMap map) {
     imu.rateHz = map.optionalNumber("rate_hz", 1, 4000, imu.rateHz);
     imu.gyroNoise = map.optionalNumber("gyro_noise_density", 0, 1, imu.gyroNoise);
     imu.accelNoise = map.optionalNumber("accel_noise_density", 0, 10, imu.accelNoise);
+    imu.gyroBiasWalk = map.optionalNumber("gyro_bias_walk", 0, 1, imu.gyroBiasWalk);
+    imu.accelBiasWalk = map.optionalNumber("accel_bias_walk", 0, 10, imu.accelBiasWalk);
     imu.extrinsic = readExtrinsic(map);
     map.finish();
     return imu;
@@ -128,8 +130,8 @@ CameraDescription readCamera(ConfigMap map) {
 
 WorldDescription readWorld(ConfigMap map) {
     WorldDescription world;
-    world.scene = map.optionalChoice("scene", {"box_room"}, world.scene);
-    world.trajectory = map.optionalChoice("trajectory", {"circle_walk", "still"}, world.trajectory);
+    world.scene = map.optionalString("scene", world.scene);  // checked against sim/scenes/ when the world is built
+    world.trajectory = map.optionalChoice("trajectory", {"circle_walk", "handheld_walk", "still"}, world.trajectory);
     world.speedMps = map.optionalNumber("speed_mps", 0, 3, world.speedMps);
     world.seed = static_cast<uint64_t>(map.optionalInteger("seed", 0, INT64_MAX, 1));
     map.finish();

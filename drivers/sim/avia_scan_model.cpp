@@ -5,7 +5,7 @@
 
 namespace livgm::drivers::sim {
 
-AviaScanModel::AviaScanModel(std::shared_ptr<const AnalyticWorld> world, const core::Extrinsic& extrinsic,
+AviaScanModel::AviaScanModel(std::shared_ptr<const World> world, const core::Extrinsic& extrinsic,
                              double maxRangeM, double rangeNoiseM, uint64_t seed)
     : world_(std::move(world)),
       bodyFromSensor_(toIsometry(extrinsic)),
@@ -37,7 +37,8 @@ std::optional<Shot> AviaScanModel::measure(uint64_t n, core::Stamp t) {
     const Eigen::Vector3d dirSensor = direction(n, laser);
     const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor_.translation();
     const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor_.linear() * dirSensor;
-    const auto hit = world_->raycast(from, dirWorld, maxRangeM_);
+    // The beam goes through transparent glass and comes back oddly from noisy glass.
+    const auto hit = world_->lidarReturn(from, dirWorld, maxRangeM_, noise_.uniform());
     if (!hit) return std::nullopt;
     return Shot{dirSensor * (hit->range + noise_(rangeNoiseM_)), hit->reflectivity, laser};
 }

@@ -7,7 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "analytic_world.hpp"
+#include "world_types.hpp"
 #include "gaussian_noise.hpp"
 
 namespace livgm::drivers::sim {
@@ -21,7 +21,7 @@ struct Shot {
 // Thread-bound (the noise generator has state).
 class AviaScanModel {
 public:
-    AviaScanModel(std::shared_ptr<const AnalyticWorld> world, const core::Extrinsic& extrinsic, double maxRangeM,
+    AviaScanModel(std::shared_ptr<const World> world, const core::Extrinsic& extrinsic, double maxRangeM,
                   double rangeNoiseM, uint64_t seed);
 
     // Unit direction of shot `n` in the sensor frame (x forward) and the laser that fires it.
@@ -29,10 +29,10 @@ public:
     // Shot `n`, measured at rig time `t`; empty when the ray returns nothing.
     std::optional<Shot> measure(uint64_t n, core::Stamp t);
 
-    const AnalyticWorld& world() const { return *world_; }
+    const World& world() const { return *world_; }
 
 private:
-    std::shared_ptr<const AnalyticWorld> world_;
+    std::shared_ptr<const World> world_;
     Eigen::Isometry3d bodyFromSensor_;
     double maxRangeM_;
     double rangeNoiseM_;

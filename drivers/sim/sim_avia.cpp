@@ -40,7 +40,7 @@ void put(std::vector<uint8_t>& out, T v) {
 
 }  // namespace
 
-SimAvia::SimAvia(SimAviaOptions options, std::shared_ptr<const AnalyticWorld> world)
+SimAvia::SimAvia(SimAviaOptions options, std::shared_ptr<const World> world)
     : options_(std::move(options)),
       model_(world, options_.extrinsic, 190, options_.rangeNoiseM, world->seed() * 31 + 5),
       // The device's free-running clock started "powering up" an arbitrary while ago.
@@ -340,17 +340,20 @@ std::map<std::string, uint64_t> SimAvia::counters() const {
 namespace livgm::drivers {
 
 using namespace livox;
+using sim::World;
 using core::Status;
 using core::StatusCode;
 
 core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
                                                                  const core::WorldDescription& world,
                                                                  core::Stamp worldOrigin) {
-    return createSimulatedAvia(spec, std::make_shared<sim::AnalyticWorld>(world, worldOrigin));
+    auto made = World::fromDescription(world, worldOrigin);
+    if (!made.isOk()) return made.status();
+    return createSimulatedAvia(spec, std::move(made).value());
 }
 
 core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
-                                                                 std::shared_ptr<const sim::AnalyticWorld> world) {
+                                                                 std::shared_ptr<const sim::World> world) {
     const auto bad = [](const std::string& what) { return Status(StatusCode::InvalidInput, what); };
     const auto ip = net::parseIpv4(spec.ip);
     const auto host = net::parseIpv4(spec.hostIp);

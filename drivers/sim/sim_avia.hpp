@@ -37,7 +37,7 @@ struct SimAviaOptions {
 // Thread-safe: the fault controls may be called from any thread while it runs.
 class SimAvia final : public SimulatedAvia {
 public:
-    SimAvia(SimAviaOptions options, std::shared_ptr<const AnalyticWorld> world);
+    SimAvia(SimAviaOptions options, std::shared_ptr<const World> world);
     ~SimAvia() override;
 
     const std::string& name() const override { return options_.name; }
@@ -97,6 +97,6 @@ namespace livgm::drivers {
 
 // For the factory: a simulated Avia in a world other drivers share.
 core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
-                                                                 std::shared_ptr<const sim::AnalyticWorld> world);
+                                                                 std::shared_ptr<const sim::World> world);
 
 }  // namespace livgm::drivers

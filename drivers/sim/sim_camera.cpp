@@ -25,7 +25,7 @@ Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<do
 }  // namespace
 
 SimCamera::SimCamera(const core::CameraDescription& description,
-                     std::shared_ptr<const AnalyticWorld> world)
+                     std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "analytic_world.hpp"
+#include "world_types.hpp"
 #include "livgm/drivers/periodic_device.hpp"
 
 namespace livgm::drivers::sim {
@@ -15,7 +15,7 @@ namespace livgm::drivers::sim {
 class SimCamera final : public PeriodicDevice {
   public:
     SimCamera(const core::CameraDescription& description,
-              std::shared_ptr<const AnalyticWorld> world);
+              std::shared_ptr<const World> world);
     std::map<std::string, uint64_t> counters() const override {
         return {{"frames", frames_.load()}};
     }
@@ -26,7 +26,7 @@ class SimCamera final : public PeriodicDevice {
     void produce(core::Stamp stamp) override;
 
     core::CameraDescription description_;
-    std::shared_ptr<const AnalyticWorld> world_;
+    std::shared_ptr<const World> world_;
     Eigen::Isometry3d bodyFromCamera_;
     // One ray per pixel in the camera body frame, undistorted once here rather than per frame.
     std::vector<Eigen::Vector3d> rays_;

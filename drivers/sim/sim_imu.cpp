@@ -5,7 +5,7 @@
 
 namespace livgm::drivers::sim {
 
-SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world)
+SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),
@@ -13,12 +13,17 @@ SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const An
       noise_(world_->seed() * 104729 + 2) {}
 
 void SimImu::produce(core::Stamp stamp) {
-    const BodyMotion motion = world_->motionAt(stamp);
+    // Measured where the IMU sits: the lever arm adds its centripetal and tangential terms.
+    const BodyMotion motion = world_->motionAt(stamp, bodyFromImu_.translation());
     const Eigen::Matrix3d imuFromBody = bodyFromImu_.linear().transpose();
-    // A lever arm adds ω × (ω × r) to the specific force; the v1 rig puts IMUs near the body
-    // origin, and the synthetic world models lever arms properly.
-    const Eigen::Vector3d gyro = imuFromBody * motion.angularVelocity;
-    const Eigen::Vector3d accel = imuFromBody * motion.specificForce;
+    // Biases wander as random walks (BMI088-like): σ per step = density · √Δt.
+    const double dtRoot = std::sqrt(1.0 / description_.rateHz);
+    for (int k = 0; k < 3; ++k) {
+        gyroBias_[k] += noise_(description_.gyroBiasWalk * dtRoot);
+        accelBias_[k] += noise_(description_.accelBiasWalk * dtRoot);
+    }
+    const Eigen::Vector3d gyro = imuFromBody * motion.angularVelocity + gyroBias_;
+    const Eigen::Vector3d accel = imuFromBody * motion.specificForce + accelBias_;
     // Discrete white noise: density · √rate.
     const double sq = std::sqrt(description_.rateHz);
     const double gyroSigma = description_.gyroNoise * sq, accelSigma = description_.accelNoise * sq;

@@ -5,7 +5,7 @@
 #include <atomic>
 #include <memory>
 
-#include "analytic_world.hpp"
+#include "world_types.hpp"
 #include "gaussian_noise.hpp"
 #include "livgm/drivers/periodic_device.hpp"
 
@@ -13,7 +13,7 @@ namespace livgm::drivers::sim {
 
 class SimImu final : public PeriodicDevice {
   public:
-    SimImu(const core::ImuDescription& description, std::shared_ptr<const AnalyticWorld> world);
+    SimImu(const core::ImuDescription& description, std::shared_ptr<const World> world);
     std::map<std::string, uint64_t> counters() const override {
         return {{"samples", samples_.load()}};
     }
@@ -22,9 +22,11 @@ class SimImu final : public PeriodicDevice {
     void produce(core::Stamp stamp) override;
 
     core::ImuDescription description_;
-    std::shared_ptr<const AnalyticWorld> world_;
+    std::shared_ptr<const World> world_;
     Eigen::Isometry3d bodyFromImu_;
     GaussianNoise noise_;
+    Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d accelBias_ = Eigen::Vector3d::Zero();
     std::atomic<uint64_t> samples_{0};
 };
 

@@ -5,7 +5,7 @@
 
 namespace livgm::drivers::sim {
 
-SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const AnalyticWorld> world)
+SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, description.scanPeriod, world->origin()),
       description_(description),
       model_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM, world->seed() * 7919 + 1) {}

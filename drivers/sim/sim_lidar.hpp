@@ -13,7 +13,7 @@ namespace livgm::drivers::sim {
 
 class SimLidar final : public PeriodicDevice {
 public:
-    SimLidar(const core::LidarDescription& description, std::shared_ptr<const AnalyticWorld> world);
+    SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world);
 
     std::map<std::string, uint64_t> counters() const override;
 

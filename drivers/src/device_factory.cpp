@@ -29,8 +29,12 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::Rig
     std::vector<std::unique_ptr<Device>> devices;
     // Every simulated device of a rig draws from one world with one time origin, so LiDAR,
     // IMU and camera agree on where the rig is at any instant.
-    std::shared_ptr<const sim::AnalyticWorld> world;
-    if (rig.hasWorld) world = std::make_shared<sim::AnalyticWorld>(rig.world, core::rigNow());
+    std::shared_ptr<const sim::World> world;
+    if (rig.hasWorld) {
+        auto made = sim::World::fromDescription(rig.world, core::rigNow());
+        if (!made.isOk()) return core::Status(core::StatusCode::InvalidInput, rig.sourceFile + ": world: " + made.status().message());
+        world = std::move(made).value();
+    }
     const auto needWorld = [&](const std::string& name) -> core::Status {
         if (world) return core::Status::ok();
         return core::Status(

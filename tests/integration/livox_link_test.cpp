@@ -24,7 +24,7 @@ Addresses addressesFor(int test) {
 }
 
 std::unique_ptr<SimulatedAvia> makeSim(const Addresses& a, const std::string& code,
-                                       std::shared_ptr<const sim::AnalyticWorld> world, const std::string& timeSync = "none",
+                                       std::shared_ptr<const sim::World> world, const std::string& timeSync = "none",
                                        const std::string& ip = "") {
     SimulatedAviaSpec spec;
     spec.ip = ip.empty() ? a.deviceIp : ip;
@@ -79,8 +79,14 @@ Collected drain(core::MessageQueue& queue, const std::string& prefix = "/livox")
     return c;
 }
 
-std::shared_ptr<const sim::AnalyticWorld> walkingWorld() {
-    return std::make_shared<sim::AnalyticWorld>(core::WorldDescription{}, core::rigNow());
+std::shared_ptr<const sim::World> makeWorld(const core::WorldDescription& d, core::Stamp origin) {
+    auto world = sim::World::fromDescription(d, origin);
+    EXPECT_TRUE(world.isOk()) << world.status().message();
+    return world.value();
+}
+
+std::shared_ptr<const sim::World> walkingWorld() {
+    return makeWorld(core::WorldDescription{}, core::rigNow());
 }
 
 }  // namespace

@@ -23,11 +23,11 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp
             drivers/sim_devices_test.cpp
-    LIBS livgm_drivers Eigen3::Eigen)
+    LIBS livgm_drivers livgm_sim Eigen3::Eigen)
 
 # Drivers against their simulated devices over real loopback sockets. Label "realtime": they
 # need the simulated Avia to generate its full 240 000 points/s, which sanitized builds cannot.
 livgm_unit_tests(livgm_livox_link_tests
     SOURCES ../integration/livox_link_test.cpp
-    LIBS livgm_drivers Eigen3::Eigen
+    LIBS livgm_drivers livgm_sim Eigen3::Eigen
     LABELS realtime)

@@ -13,6 +13,12 @@
 namespace livgm::drivers::sim {
 namespace {
 
+std::shared_ptr<const sim::World> makeWorld(const core::WorldDescription& d, core::Stamp origin) {
+    auto world = sim::World::fromDescription(d, origin);
+    EXPECT_TRUE(world.isOk()) << world.status().message();
+    return world.value();
+}
+
 std::vector<core::Message> drain(core::MessageQueue& queue) {
     std::vector<core::Message> messages;
     while (auto m = queue.pop(std::chrono::milliseconds(0))) messages.push_back(*m);
@@ -35,7 +41,7 @@ core::WorldDescription walk() { return {}; }
 }  // namespace
 
 TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
-    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    auto world = makeWorld(walk(), core::rigNow());
     core::LidarDescription description;
     description.name = "avia";
     SimLidar lidar(description, world);
@@ -58,7 +64,7 @@ TEST(SimLidar, PublishesAvia240kPointsPerSecondInTimedScans) {
 
 TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
     const core::Stamp origin = core::rigNow();
-    auto world = std::make_shared<AnalyticWorld>(walk(), origin);
+    auto world = makeWorld(walk(), origin);
     core::LidarDescription description;
     description.name = "avia";
     description.rangeNoiseM = 0.02;
@@ -87,7 +93,7 @@ TEST(SimLidar, PointsLieOnTheWorldsSurfacesWithinTheNoise) {
 TEST(SimImu, AtRestMeasuresGravityAndNoRotation) {
     core::WorldDescription still;
     still.trajectory = "still";
-    auto world = std::make_shared<AnalyticWorld>(still, core::rigNow());
+    auto world = makeWorld(still, core::rigNow());
     core::ImuDescription description;
     description.name = "imu";
     SimImu imu(description, world);
@@ -105,7 +111,7 @@ TEST(PeriodicDevice, RunsOnItsOwnThreadOnTheSharedTimeGrid) {
     core::WorldDescription still;
     still.trajectory = "still";
     const core::Stamp origin = core::rigNow();
-    auto world = std::make_shared<AnalyticWorld>(still, origin);
+    auto world = makeWorld(still, origin);
     core::ImuDescription description;
     description.name = "imu";
     SimImu imu(description, world);
@@ -132,7 +138,7 @@ TEST(PeriodicDevice, RunsOnItsOwnThreadOnTheSharedTimeGrid) {
 }
 
 TEST(SimImu, WalkingTurnsAtTheTrajectorysYawRate) {
-    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    auto world = makeWorld(walk(), core::rigNow());
     // 1 m/s on a 1.5 m circle: a mean yaw rate of 1/1.5 rad/s; sway averages out over 1 s.
     double sum = 0;
     const int n = 1000;
@@ -144,7 +150,7 @@ TEST(SimImu, WalkingTurnsAtTheTrajectorysYawRate) {
 }
 
 TEST(SimCamera, DeliversTexturedBayerFramesWithCameraInfo) {
-    auto world = std::make_shared<AnalyticWorld>(walk(), core::rigNow());
+    auto world = makeWorld(walk(), core::rigNow());
     core::CameraDescription description;
     description.name = "camera";
     description.width = 160, description.height = 128;

@@ -61,6 +61,8 @@ struct ImuDescription {
     double rateHz = 200;
     double gyroNoise = 0;   // rad/s/√Hz, white noise density
     double accelNoise = 0;  // m/s²/√Hz
+    double gyroBiasWalk = 0;   // rad/s²/√Hz, bias random walk
+    double accelBiasWalk = 0;  // m/s³/√Hz
     Extrinsic extrinsic;
 };
 
@@ -81,8 +83,8 @@ struct CameraDescription {
 
 // The analytic world of simulated rigs: a scene and the path the rig walks through it.
 struct WorldDescription {
-    std::string scene = "box_room";
-    std::string trajectory = "circle_walk";
+    std::string scene = "box_room";         // a file sim/scenes/<scene>.yaml
+    std::string trajectory = "circle_walk";  // circle_walk | handheld_walk | still
     double speedMps = 1.0;
     uint64_t seed = 1;
 };

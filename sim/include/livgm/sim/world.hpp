@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// World: a scene and the rig's trajectory through it on the rig clock. Every simulated sensor
+// measures this one world, so LiDAR, IMU and cameras agree on where the rig is at any instant.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+
+#include "livgm/core/rig_description.hpp"
+#include "livgm/core/stamp.hpp"
+#include "livgm/sim/scene.hpp"
+#include "livgm/sim/trajectory.hpp"
+
+namespace livgm::sim {
+
+// What an IMU rigidly attached to the body measures.
+struct BodyMotion {
+    Eigen::Vector3d angularVelocity;  // rad/s, body frame
+    Eigen::Vector3d specificForce;    // m/s², body frame, gravity included
+};
+
+struct SurfaceHit {
+    double range = 0;
+    Eigen::Vector3d rgb;      // what a camera sees along the ray (view-dependent), 0..1
+    double reflectivity = 0;  // what a LiDAR reports, 0..1
+};
+
+inline constexpr double kGravity = 9.80665;
+
+// Thread-safe: const after construction.
+class World {
+public:
+    World(std::shared_ptr<const Scene> scene, std::unique_ptr<Trajectory> trajectory, core::Stamp origin,
+          uint64_t seed);
+
+    // A world as a rig file's `world:` section describes it.
+    static core::Result<std::shared_ptr<const World>> fromDescription(const core::WorldDescription& description,
+                                                                      core::Stamp origin);
+
+    core::Stamp origin() const { return origin_; }
+    uint64_t seed() const { return seed_; }
+    const Scene& scene() const { return *scene_; }
+
+    RigPose poseAt(core::Stamp stamp) const;
+    // Velocity and acceleration (world frame) of the body origin.
+    std::pair<Eigen::Vector3d, Eigen::Vector3d> velocityAndAccelerationAt(core::Stamp stamp) const;
+    // At a point `leverArm` (body frame) of the rig: the rotation rate and the specific force,
+    // which then includes the centripetal and tangential terms of the lever arm.
+    BodyMotion motionAt(core::Stamp stamp, const Eigen::Vector3d& leverArm = Eigen::Vector3d::Zero()) const;
+
+    // What a camera ray sees: the nearest surface, glass included.
+    std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange) const;
+    // What a LiDAR beam returns: it passes through transparent glass; `noise` in [0, 1) draws
+    // whether noisy glass returns (half the time, from somewhere in front of the pane).
+    std::optional<SurfaceHit> lidarReturn(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange,
+                                          double uniform) const;
+
+private:
+    RigPose poseAtSeconds(double t) const;
+    std::shared_ptr<const Scene> scene_;
+    std::unique_ptr<Trajectory> trajectory_;
+    core::Stamp origin_;
+    uint64_t seed_;
+};
+
+// body ← sensor from a rig file's extrinsic.
+Eigen::Isometry3d toIsometry(const core::Extrinsic& extrinsic);
+
+}  // namespace livgm::sim

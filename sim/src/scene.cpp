@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "livgm/core/config_map.hpp"
+#include "ply_mesh.hpp"
+
+namespace livgm::sim {
+
+using core::ConfigError;
+using core::ConfigMap;
+
+namespace {
+
+Eigen::Vector3d vec3(ConfigMap& m, const std::string& key, double lo = -1e4, double hi = 1e4) {
+    const auto v = m.requiredNumbers(key, 3, lo, hi);
+    return {v[0], v[1], v[2]};
+}
+
+Material readMaterial(ConfigMap m) {
+    Material mat;
+    mat.name = m.requiredString("name");
+    const std::string kind = m.optionalChoice("kind", {"diffuse", "glossy", "glass"}, "diffuse");
+    mat.kind = kind == "glossy" ? MaterialKind::Glossy : kind == "glass" ? MaterialKind::Glass : MaterialKind::Diffuse;
+    if (m.has("colour")) mat.colour = vec3(m, "colour", 0, 1);
+    const std::string pattern = m.optionalChoice("pattern", {"plain", "checker", "stripes", "bricks", "noise"}, "noise");
+    mat.texture.pattern = pattern == "plain"     ? TexturePattern::Plain
+                          : pattern == "checker" ? TexturePattern::Checker
+                          : pattern == "stripes" ? TexturePattern::Stripes
+                          : pattern == "bricks"  ? TexturePattern::Bricks
+                                                 : TexturePattern::Noise;
+    mat.texture.scaleM = m.optionalNumber("scale_m", 0.005, 100, mat.texture.scaleM);
+    mat.texture.contrast = m.optionalNumber("contrast", 0, 1, mat.texture.contrast);
+    mat.reflectivity = m.optionalNumber("reflectivity", 0, 1, mat.reflectivity);
+    mat.specular = m.optionalNumber("specular", 0, 2, mat.kind == MaterialKind::Glossy ? 0.5 : 0);
+    mat.shininess = m.optionalNumber("shininess", 1, 1000, mat.shininess);
+    mat.glassLidar = m.optionalChoice("lidar", {"transparent", "noisy"}, "transparent") == "noisy"
+                         ? GlassLidar::Noisy
+                         : GlassLidar::Transparent;
+    mat.glassReflectance = m.optionalNumber("reflectance", 0, 1, mat.glassReflectance);
+    m.finish();
+    return mat;
+}
+
+class SceneReader {
+public:
+    SceneReader(Scene& scene, std::string folder) : scene_(scene), folder_(std::move(folder)) {}
+
+    void read(ConfigMap root) {
+        scene_.name = root.requiredString("scene");
+        scene_.description = root.optionalString("description", "");
+        for (auto& m : root.optionalMapList("materials")) {
+            Material mat = readMaterial(std::move(m));
+            if (indexOf_.count(mat.name)) throw ConfigError(scene_.sourceFile + ": material '" + mat.name + "' is defined twice");
+            indexOf_[mat.name] = static_cast<int>(scene_.materials.size());
+            scene_.materials.push_back(std::move(mat));
+        }
+        for (auto& s : root.optionalMapList("shapes")) readShape(std::move(s));
+        if (scene_.shapes.empty()) root.fail("shapes", "a scene needs at least one shape");
+        auto walk = root.requiredMap("walk");
+        for (const double xy : walk.requiredNumbers("waypoints", 0, -1e4, 1e4)) flat_.push_back(xy);
+        if (flat_.size() < 4 || flat_.size() % 2) walk.fail("waypoints", "give at least two [x, y] pairs, flattened: [x1, y1, x2, y2, ...]");
+        for (size_t i = 0; i < flat_.size(); i += 2) scene_.walk.waypoints.emplace_back(flat_[i], flat_[i + 1]);
+        scene_.walk.loop = walk.optionalBool("loop", true);
+        scene_.walk.heightM = walk.optionalNumber("height_m", 0.2, 3, 1.4);
+        walk.finish();
+        root.finish();
+    }
+
+private:
+    int material(ConfigMap& m) {
+        const std::string name = m.requiredString("material");
+        const auto it = indexOf_.find(name);
+        if (it == indexOf_.end()) m.fail("material", "no material named '" + name + "' is defined under materials:");
+        return it->second;
+    }
+
+    void readShape(ConfigMap m) {
+        const std::string type = m.requiredChoice("type", {"room", "rectangle", "box", "cylinder", "sphere", "mesh"});
+        if (type == "room") {
+            // A shell seen from inside: floor, walls and (unless open to the sky) a ceiling.
+            const Eigen::Vector3d lo = vec3(m, "min"), hi = vec3(m, "max");
+            const int floor = materialKey(m, "floor_material"), walls = materialKey(m, "wall_material");
+            const bool open = m.optionalBool("open_top", false);
+            const int ceiling = open ? -1 : materialKey(m, "ceiling_material");
+            const Eigen::Vector3d size = hi - lo;
+            const Eigen::Vector3d ex(size.x(), 0, 0), ey(0, size.y(), 0), ez(0, 0, size.z());
+            // Edges ordered so that u × v, the normal, points into the room.
+            add(makeRectangle(lo, ex, ey, floor));
+            if (!open) add(makeRectangle(lo + ez, ey, ex, ceiling));
+            add(makeRectangle(lo, ez, ex, walls));
+            add(makeRectangle(lo + ey, ex, ez, walls));
+            add(makeRectangle(lo, ey, ez, walls));
+            add(makeRectangle(lo + ex, ez, ey, walls));
+        } else if (type == "rectangle") {
+            const int mat = material(m);
+            add(makeRectangle(vec3(m, "corner"), vec3(m, "edge_u"), vec3(m, "edge_v"), mat));
+        } else if (type == "box") {
+            const int mat = material(m);
+            const Eigen::Vector3d centre = vec3(m, "centre"), size = vec3(m, "size", 0.001, 1e4);
+            add(makeBox(centre, size, m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180, false, mat));
+        } else if (type == "cylinder") {
+            const int mat = material(m);
+            const Eigen::Vector3d base = vec3(m, "base");
+            add(makeCylinder(base, m.requiredNumber("radius", 0.001, 1e3), m.requiredNumber("height", 0.001, 1e3), mat));
+        } else if (type == "sphere") {
+            const int mat = material(m);
+            const Eigen::Vector3d centre = vec3(m, "centre");
+            add(makeSphere(centre, m.requiredNumber("radius", 0.001, 1e3), mat));
+        } else {
+            const int mat = material(m);
+            const std::string file = m.requiredString("file");
+            const std::string path = file.front() == '/' ? file : folder_ + "/" + file;
+            auto mesh = readPlyMesh(path);
+            if (!mesh.isOk()) m.fail("file", mesh.status().message());
+            const Eigen::Vector3d position = m.has("position") ? vec3(m, "position") : Eigen::Vector3d::Zero();
+            const double scale = m.optionalNumber("scale", 1e-4, 1e4, 1);
+            const Eigen::Matrix3d yaw =
+                Eigen::AngleAxisd(m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180, Eigen::Vector3d::UnitZ())
+                    .toRotationMatrix();
+            for (auto& v : mesh->vertices) v = position + yaw * (scale * v);
+            add(makeMesh(std::move(mesh->vertices), std::move(mesh->triangles), mat));
+        }
+        m.finish();
+    }
+
+    int materialKey(ConfigMap& m, const std::string& key) {
+        const std::string name = m.requiredString(key);
+        const auto it = indexOf_.find(name);
+        if (it == indexOf_.end()) m.fail(key, "no material named '" + name + "' is defined under materials:");
+        return it->second;
+    }
+
+    void add(std::unique_ptr<Shape> shape) { scene_.shapes.push_back(std::move(shape)); }
+
+    Scene& scene_;
+    std::string folder_;
+    std::map<std::string, int> indexOf_;
+    std::vector<double> flat_;
+};
+
+}  // namespace
+
+std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double maxRange) const {
+    std::optional<ShapeHit> best;
+    const Shape* bestShape = nullptr;
+    double limit = maxRange;
+    for (const auto& shape : shapes) {
+        if (auto hit = shape->intersect(o, d, limit)) {
+            limit = hit->t;
+            best = hit;
+            bestShape = shape.get();
+        }
+    }
+    if (!best) return std::nullopt;
+    return SceneHit{best->t, o + best->t * d, best->normal, best->u, best->v, &materials[bestShape->material()]};
+}
+
+Eigen::AlignedBox3d Scene::bounds() const {
+    Eigen::AlignedBox3d box;
+    for (const auto& s : shapes) box.extend(s->bounds());
+    return box;
+}
+
+core::Result<std::shared_ptr<const Scene>> loadScene(const std::string& path) {
+    auto scene = std::make_shared<Scene>();
+    scene->sourceFile = path;
+    try {
+        SceneReader(*scene, std::filesystem::path(path).parent_path().string()).read(ConfigMap::loadFile(path));
+    } catch (const ConfigError& e) {
+        return core::Status(core::StatusCode::InvalidInput, e.what());
+    } catch (const YAML::Exception& e) {
+        return core::Status(core::StatusCode::InvalidInput, path + ": " + e.what());
+    }
+    return std::shared_ptr<const Scene>(std::move(scene));
+}
+
+namespace {
+std::string sceneFolder() {
+    if (const char* env = std::getenv("LIVGM_SCENES")) return env;
+    return LIVGM_SCENES_DIR;
+}
+}  // namespace
+
+std::vector<std::string> sceneNames() {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(sceneFolder(), ec)) {
+        if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+core::Result<std::shared_ptr<const Scene>> loadNamedScene(const std::string& name) {
+    const std::string path = sceneFolder() + "/" + name + ".yaml";
+    if (!std::filesystem::exists(path)) {
+        std::string known;
+        for (const auto& n : sceneNames()) known += (known.empty() ? "" : ", ") + n;
+        return core::Status(core::StatusCode::NotFound,
+                            "there is no scene '" + name + "' in " + sceneFolder() + "; the scenes are: " + known);
+    }
+    return loadScene(path);
+}
+
+}  // namespace livgm::sim

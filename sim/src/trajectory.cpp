@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/sim/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace livgm::sim {
+namespace {
+
+Eigen::Matrix3d yawPitchRoll(double yaw, double pitch, double roll) {
+    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+}
+
+class Still final : public Trajectory {
+public:
+    explicit Still(const Eigen::Vector3d& p) : p_(p) {}
+    RigPose poseAt(double) const override { return {p_, Eigen::Matrix3d::Identity()}; }
+
+private:
+    Eigen::Vector3d p_;
+};
+
+class CircleWalk final : public Trajectory {
+public:
+    CircleWalk(const Eigen::Vector3d& centre, double radius, double speed)
+        : centre_(centre), radius_(radius), speed_(speed) {}
+    RigPose poseAt(double t) const override {
+        // A circle with a person's ~1.8 Hz gait: sway, bob, pitch and roll.
+        const double a = speed_ / radius_ * t, gait = 2 * M_PI * 1.8 * t;
+        const Eigen::Vector3d lateral(std::cos(a), std::sin(a), 0);
+        const Eigen::Vector3d p = centre_ + radius_ * lateral + 0.02 * std::sin(gait / 2) * lateral +
+                                  Eigen::Vector3d(0, 0, 0.015 * std::sin(gait));
+        return {p, yawPitchRoll(a + M_PI / 2 + 0.05 * std::sin(gait / 2), 0.04 * std::sin(gait + 0.3),
+                                0.03 * std::sin(gait / 2 + 0.7))};
+    }
+
+private:
+    Eigen::Vector3d centre_;
+    double radius_, speed_;
+};
+
+class HandheldWalk final : public Trajectory {
+public:
+    HandheldWalk(const WalkPath& path, double speed, uint64_t seed) : height_(path.heightM) {
+        // Control points: closed loops wrap around; open paths repeat their ends so the spline
+        // starts and stops at them.
+        const auto& w = path.waypoints;
+        if (path.loop) {
+            ctrl_ = w;
+            for (int i = 0; i < 3; ++i) ctrl_.push_back(w[i % w.size()]);
+        } else {
+            ctrl_ = {w.front(), w.front()};
+            ctrl_.insert(ctrl_.end(), w.begin(), w.end());
+            ctrl_.push_back(w.back()), ctrl_.push_back(w.back());
+        }
+        loop_ = path.loop;
+        // Each segment lasts its arc length over the pace, so the mean speed is the pace.
+        double start = 0;
+        for (size_t i = 0; i + 3 < ctrl_.size(); ++i) {
+            double length = 0;
+            Eigen::Vector2d last = point(i, 0);
+            for (int k = 1; k <= 64; ++k) {
+                const Eigen::Vector2d p = point(i, k / 64.0);
+                length += (p - last).norm();
+                last = p;
+            }
+            starts_.push_back(start);
+            durations_.push_back(std::max(length, 1e-3) / speed);
+            start += durations_.back();
+        }
+        total_ = start;
+        std::mt19937_64 random(seed);
+        std::uniform_real_distribution<double> phase(0, 2 * M_PI);
+        for (auto& p : phases_) p = phase(random);
+    }
+
+    RigPose poseAt(double t) const override {
+        // Still for 1 s, then a smooth start over 2 s: τ is the walked time.
+        const double tau = walkedTime(t);
+        const double presence = std::clamp((t - 1) / 2, 0.0, 1.0);  // gait grows with the pace
+        const double g = presence * presence * (3 - 2 * presence);
+        double local = loop_ ? std::fmod(tau, total_) : std::min(tau, total_ - 1e-9);
+        size_t i = std::upper_bound(starts_.begin(), starts_.end(), local) - starts_.begin() - 1;
+        const double u = (local - starts_[i]) / durations_[i];
+        const Eigen::Vector2d p = point(i, u), dp = derivative(i, u);
+        const double heading = std::atan2(dp.y(), dp.x());
+        const double step = 2 * M_PI * 1.8 * t;  // 1.8 steps per second
+        const Eigen::Vector2d left(-std::sin(heading), std::cos(heading));
+        const Eigen::Vector2d sway = g * 0.02 * std::sin(step / 2 + phases_[0]) * left;
+        const double z = height_ + g * 0.015 * std::sin(step + phases_[1]);
+        const double yaw = heading + g * (0.035 * std::sin(step / 2 + phases_[2]) + 0.14 * std::sin(2 * M_PI * 0.07 * t + phases_[3]));
+        const double pitch = g * 0.035 * std::sin(step + phases_[4]) + 0.05 * std::sin(2 * M_PI * 0.05 * t + phases_[5]);
+        const double roll = g * 0.025 * std::sin(step / 2 + phases_[6]);
+        return {Eigen::Vector3d(p.x() + sway.x(), p.y() + sway.y(), z), yawPitchRoll(yaw, pitch, roll)};
+    }
+
+private:
+    static double walkedTime(double t) {
+        if (t <= 1) return 0;
+        if (t >= 3) return 1 + (t - 3);
+        const double x = (t - 1) / 2;  // ∫ smoothstep = x³ − x⁴/2, over 2 s
+        return 2 * (x * x * x - x * x * x * x / 2);
+    }
+    Eigen::Vector2d point(size_t i, double u) const {
+        const double u2 = u * u, u3 = u2 * u;
+        const double b0 = (1 - u) * (1 - u) * (1 - u) / 6, b1 = (3 * u3 - 6 * u2 + 4) / 6;
+        const double b2 = (-3 * u3 + 3 * u2 + 3 * u + 1) / 6, b3 = u3 / 6;
+        return b0 * ctrl_[i] + b1 * ctrl_[i + 1] + b2 * ctrl_[i + 2] + b3 * ctrl_[i + 3];
+    }
+    Eigen::Vector2d derivative(size_t i, double u) const {
+        const double u2 = u * u;
+        const double d0 = -(1 - u) * (1 - u) / 2, d1 = (3 * u2 - 4 * u) / 2, d2 = (-3 * u2 + 2 * u + 1) / 2, d3 = u2 / 2;
+        Eigen::Vector2d d = d0 * ctrl_[i] + d1 * ctrl_[i + 1] + d2 * ctrl_[i + 2] + d3 * ctrl_[i + 3];
+        if (d.squaredNorm() < 1e-12) d = ctrl_[std::min(i + 3, ctrl_.size() - 1)] - ctrl_[i];  // at a stop
+        return d;
+    }
+
+    std::vector<Eigen::Vector2d> ctrl_;
+    std::vector<double> starts_, durations_;
+    double total_ = 0, height_;
+    bool loop_ = true;
+    double phases_[7] = {};
+};
+
+}  // namespace
+
+std::unique_ptr<Trajectory> makeStill(const Eigen::Vector3d& p) { return std::make_unique<Still>(p); }
+std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& c, double r, double v) {
+    return std::make_unique<CircleWalk>(c, r, v);
+}
+std::unique_ptr<Trajectory> makeHandheldWalk(const WalkPath& path, double v, uint64_t seed) {
+    return std::make_unique<HandheldWalk>(path, v, seed);
+}
+
+}  // namespace livgm::sim
