@@ -5,6 +5,7 @@ add_executable(livgm
     livgm/log_info_command.cpp
     livgm/record_command.cpp
     livgm/sim_avia_command.cpp
+    livgm/sim_world_command.cpp
 )
 target_include_directories(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_sim CLI11::CLI11 spdlog::spdlog)

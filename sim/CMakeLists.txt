@@ -1,6 +1,7 @@
 # sim: the synthetic world (scenes, materials, trajectories, ground truth) that simulated
 # drivers draw from. It depends on core only.
 add_library(livgm_sim STATIC
+    src/ground_truth.cpp
     src/material.cpp
     src/ply_mesh.cpp
     src/scene.cpp

@@ -13,5 +13,6 @@ using Command = std::function<int()>;
 Command addRecordCommand(CLI::App& app);
 Command addLogInfoCommand(CLI::App& log);
 Command addSimAviaCommand(CLI::App& app);
+Command addSimWorldCommand(CLI::App& app);
 
 }  // namespace livgm::apps

@@ -66,11 +66,15 @@ void printText(const recorder::LogSummary& s) {
     }
     for (const auto& d : s.devices) {
         if (d.events.empty()) continue;  // its status messages were lost with the damage
-        std::printf("device %s on %s: %llu reconnects, %llu lost packets, %llu malformed and %llu stranger datagrams\n",
-                    d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
-                    static_cast<unsigned long long>(d.lostPackets), static_cast<unsigned long long>(d.malformedDatagrams),
-                    static_cast<unsigned long long>(d.strangerDatagrams));
-        for (const auto& e : d.events) std::printf("  %s  %s\n", utc(e.stampNs).c_str(), e.what.c_str());
+        std::printf(
+            "device %s on %s: %llu reconnects, %llu lost packets, %llu malformed and %llu stranger "
+            "datagrams\n",
+            d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
+            static_cast<unsigned long long>(d.lostPackets),
+            static_cast<unsigned long long>(d.malformedDatagrams),
+            static_cast<unsigned long long>(d.strangerDatagrams));
+        for (const auto& e : d.events)
+            std::printf("  %s  %s\n", utc(e.stampNs).c_str(), e.what.c_str());
     }
     std::printf("%llu messages in %llu chunks\n",
                 static_cast<unsigned long long>(scan.messageCount),
@@ -113,11 +117,16 @@ void printJson(const recorder::LogSummary& s) {
     j.endArray();
     j.key("devices").beginArray();
     for (const auto& d : s.devices) {
-        j.beginObject().field("topic", d.topic).field("device", d.device).field("reconnects", d.reconnects);
+        j.beginObject()
+            .field("topic", d.topic)
+            .field("device", d.device)
+            .field("reconnects", d.reconnects);
         j.field("lost_packets", d.lostPackets).field("malformed_datagrams", d.malformedDatagrams);
-        j.field("stranger_datagrams", d.strangerDatagrams).field("time_sync_source", int{d.timeSyncSource});
+        j.field("stranger_datagrams", d.strangerDatagrams)
+            .field("time_sync_source", int{d.timeSyncSource});
         j.key("events").beginArray();
-        for (const auto& e : d.events) j.beginObject().field("stamp_ns", e.stampNs).field("what", e.what).endObject();
+        for (const auto& e : d.events)
+            j.beginObject().field("stamp_ns", e.stampNs).field("what", e.what).endObject();
         j.endArray().endObject();
     }
     j.endArray().endObject();

@@ -46,9 +46,10 @@ int runSimAvia(const SimAviaArgs& a) {
     std::signal(SIGTERM, [](int) { gStop = 1; });
     std::signal(SIGUSR1, [](int) { gToggleError = 1; });
     std::signal(SIGUSR2, [](int) { gToggleTimeSync = 1; });
-    spdlog::info("simulated Avia {} at {}:65000, broadcasting to {}:{} (SIGUSR1 toggles the error state, "
-                 "SIGUSR2 the loss of its time-sync source)",
-                 a.spec.broadcastCode, a.spec.ip, a.spec.hostIp, a.spec.discoveryPort);
+    spdlog::info(
+        "simulated Avia {} at {}:65000, broadcasting to {}:{} (SIGUSR1 toggles the error state, "
+        "SIGUSR2 the loss of its time-sync source)",
+        a.spec.broadcastCode, a.spec.ip, a.spec.hostIp, a.spec.discoveryPort);
     bool error = false, syncLost = false;
     const auto deadline = std::chrono::steady_clock::now() + duration.value();
     while (!gStop && (duration->count() == 0 || std::chrono::steady_clock::now() < deadline)) {
@@ -75,20 +76,25 @@ Command addSimAviaCommand(CLI::App& app) {
     auto a = std::make_shared<SimAviaArgs>();
     auto& spec = a->spec;
     spec.initSeconds = 3;
-    app.add_option("--ip", spec.ip, "Device address to bind (<ip>:65000), e.g. 127.0.0.2")->required();
-    app.add_option("--broadcast-code", spec.broadcastCode, "15-character broadcast code")->capture_default_str();
+    app.add_option("--ip", spec.ip, "Device address to bind (<ip>:65000), e.g. 127.0.0.2")
+        ->required();
+    app.add_option("--broadcast-code", spec.broadcastCode, "15-character broadcast code")
+        ->capture_default_str();
     app.add_option("--return-mode", spec.returnMode, "Initial return mode; the host may change it")
         ->check(CLI::IsMember({"single", "dual", "triple"}))
         ->capture_default_str();
     app.add_option("--host", spec.hostIp, "Where broadcasts go")->capture_default_str();
-    app.add_option("--discovery-port", spec.discoveryPort, "Host discovery port")->capture_default_str();
-    app.add_option("--init-seconds", spec.initSeconds, "Time in the initialising state after a handshake")
+    app.add_option("--discovery-port", spec.discoveryPort, "Host discovery port")
+        ->capture_default_str();
+    app.add_option("--init-seconds", spec.initSeconds,
+                   "Time in the initialising state after a handshake")
         ->check(CLI::Range(0.0, 60.0))
         ->capture_default_str();
     app.add_option("--time-sync", spec.timeSync, "Timestamps: none, ptp, gps or pps")
         ->check(CLI::IsMember({"none", "ptp", "gps", "pps"}))
         ->capture_default_str();
-    app.add_option("--duration", a->duration, "Run this long (0: until Ctrl-C or SIGTERM)")->capture_default_str();
+    app.add_option("--duration", a->duration, "Run this long (0: until Ctrl-C or SIGTERM)")
+        ->capture_default_str();
     app.add_option("--seed", a->seed, "Seed of the range noise")->capture_default_str();
     app.add_flag("--allow-non-loopback", spec.allowNonLoopback,
                  "Allow sending outside 127.0.0.0/8 (only on a network you own)");

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace livgm::drivers::sim {
 namespace {
@@ -24,8 +25,7 @@ Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<do
 
 }  // namespace
 
-SimCamera::SimCamera(const core::CameraDescription& description,
-                     std::shared_ptr<const World> world)
+SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, periodOf(description.rateHz), world->origin()),
       description_(description),
       world_(std::move(world)),
@@ -57,32 +57,18 @@ core::CameraInfo SimCamera::cameraInfo() const {
     return info;
 }
 
-void SimCamera::produce(core::Stamp stamp) {
-    // The exposure is centred on the stamp; v1 renders the pose at mid-exposure (no blur).
-    const RigPose pose = world_->poseAt(stamp);
-    const Eigen::Matrix3d rotation = pose.orientation * bodyFromCamera_.linear();
-    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromCamera_.translation();
-    const uint32_t w = description_.width, h = description_.height;
-    const bool bayer = description_.encoding == "bayer_rggb8";
-    const bool mono = description_.encoding == "mono8";
+void SimCamera::renderRows(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& from, core::Image& image,
+                           uint32_t firstRow, uint32_t rowStep) const {
+    const uint32_t w = image.width;
+    const bool bayer = image.encoding == "bayer_rggb8";
+    const bool mono = image.encoding == "mono8";
     const uint32_t channels = (bayer || mono) ? 1 : 3;
-
-    auto image = std::make_shared<core::Image>();
-    image->header.stamp = stamp;
-    image->header.frameId = description_.frameId;
-    image->width = w;
-    image->height = h;
-    image->encoding = description_.encoding;
-    image->step = w * channels;
-    image->data.resize(static_cast<size_t>(image->step) * h);
-    const auto toByte = [](double v) {
-        return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
-    };
-    for (uint32_t v = 0; v < h; ++v) {
+    const auto toByte = [](double v) { return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0)); };
+    for (uint32_t v = firstRow; v < image.height; v += rowStep) {
         for (uint32_t u = 0; u < w; ++u) {
             const auto hit = world_->raycast(from, rotation * rays_[v * w + u], 1e3);
-            const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d::Zero();
-            uint8_t* out = &image->data[static_cast<size_t>(v) * image->step + u * channels];
+            const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
+            uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * channels];
             if (bayer) {
                 // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
                 const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
@@ -94,7 +80,32 @@ void SimCamera::produce(core::Stamp stamp) {
             }
         }
     }
-    image->header.receiveTime = core::rigNow();
+}
+
+void SimCamera::produce(core::Stamp stamp) {
+    // The exposure is centred on the stamp; the pose at mid-exposure is rendered (no blur).
+    const RigPose pose = world_->poseAt(stamp);
+    const Eigen::Matrix3d rotation = pose.orientation * bodyFromCamera_.linear();
+    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromCamera_.translation();
+    const bool oneChannel = description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
+
+    auto image = std::make_shared<core::Image>();
+    image->header.stamp = stamp;
+    image->header.frameId = description_.frameId;
+    image->width = description_.width;
+    image->height = description_.height;
+    image->encoding = description_.encoding;
+    image->step = description_.width * (oneChannel ? 1 : 3);
+    image->data.resize(static_cast<size_t>(image->step) * image->height);
+    // Rows are independent and the world is const: render them on every core.
+    const uint32_t workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> threads;
+    for (uint32_t k = 1; k < workers; ++k) {
+        threads.emplace_back([&, k] { renderRows(rotation, from, *image, k, workers); });
+    }
+    renderRows(rotation, from, *image, 0, workers);
+    for (auto& t : threads) t.join();
+    image->header.receiveTime = receiveTimeFor(stamp);
 
     auto info = std::make_shared<core::CameraInfo>(cameraInfo());
     info->header = image->header;

@@ -24,6 +24,9 @@ class SimCamera final : public PeriodicDevice {
 
   private:
     void produce(core::Stamp stamp) override;
+    // Renders rows firstRow, firstRow + rowStep, ... of `image`.
+    void renderRows(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& from, core::Image& image,
+                    uint32_t firstRow, uint32_t rowStep) const;
 
     core::CameraDescription description_;
     std::shared_ptr<const World> world_;

@@ -39,7 +39,7 @@ void SimImu::produce(core::Stamp stamp) {
         imu->angularVelocityCovariance[i * 4] = gyroSigma * gyroSigma;
         imu->linearAccelerationCovariance[i * 4] = accelSigma * accelSigma;
     }
-    imu->header.receiveTime = core::rigNow();
+    imu->header.receiveTime = receiveTimeFor(stamp);
     ++samples_;
     bus().publish({description_.topic, std::move(imu)});
 }

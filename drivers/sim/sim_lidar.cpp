@@ -31,7 +31,7 @@ void SimLidar::produce(core::Stamp stamp) {
         point.offsetNs = offset;
         cloud->points.push_back(point);
     }
-    cloud->header.receiveTime = core::rigNow();
+    cloud->header.receiveTime = receiveTimeFor(stamp);
     {
         std::lock_guard lock(countersMutex_);
         ++scans_;

@@ -19,7 +19,11 @@ public:
 
 private:
     void produce(core::Stamp stamp) override;
+
+public:
     core::Duration completionDelay() const override { return description_.scanPeriod; }
+
+private:
 
     core::LidarDescription description_;
     AviaScanModel model_;

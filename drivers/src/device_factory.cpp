@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/drivers/device_factory.hpp"
 
+#include <cmath>
+
 #include "../livox/livox_lidar.hpp"
 #include "../sim/sim_avia.hpp"
 #include "../sim/sim_camera.hpp"
@@ -23,15 +25,31 @@ SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d) {
     return spec;
 }
 
+// The Avia's built-in BMI088 as the simulated Avia pushes it: 200 Hz on <prefix>/imu. Noise
+// from the BMI088 data sheet: gyro 0.014 °/s/√Hz, accelerometer 175 µg/√Hz.
+core::ImuDescription builtInImuOf(const core::LidarDescription& d) {
+    core::ImuDescription imu;
+    imu.name = d.name + "-imu";
+    imu.driver = "sim";
+    imu.topic = d.topicPrefix + "/imu";
+    imu.frameId = d.livox.imuFrameId;
+    imu.rateHz = 200;
+    imu.gyroNoise = 0.014 * M_PI / 180;
+    imu.accelNoise = 175e-6 * 9.80665;
+    imu.extrinsic = d.extrinsic;
+    return imu;
+}
+
 }  // namespace
 
-core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::RigDescription& rig) {
+core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::RigDescription& rig, DeviceMode mode,
+                                                                 std::optional<core::Stamp> worldOrigin) {
     std::vector<std::unique_ptr<Device>> devices;
     // Every simulated device of a rig draws from one world with one time origin, so LiDAR,
     // IMU and camera agree on where the rig is at any instant.
     std::shared_ptr<const sim::World> world;
     if (rig.hasWorld) {
-        auto made = sim::World::fromDescription(rig.world, core::rigNow());
+        auto made = sim::World::fromDescription(rig.world, worldOrigin.value_or(core::rigNow()));
         if (!made.isOk()) return core::Status(core::StatusCode::InvalidInput, rig.sourceFile + ": world: " + made.status().message());
         world = std::move(made).value();
     }
@@ -42,6 +60,17 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::Rig
             rig.sourceFile + ": device '" + name + "' is simulated but the rig has no world");
     };
     for (const auto& d : rig.lidars) {
+        if (d.driver == "livox" && mode == DeviceMode::Offline) {
+            if (!d.livox.simulator.enabled) {
+                return core::Status(core::StatusCode::InvalidInput,
+                                    rig.sourceFile + ": lidar '" + d.name +
+                                        "' is a real device; offline generation needs every device simulated");
+            }
+            if (auto s = needWorld(d.name); !s.isOk()) return s;
+            devices.push_back(std::make_unique<sim::SimLidar>(d, world));
+            if (d.livox.imu) devices.push_back(std::make_unique<sim::SimImu>(builtInImuOf(d), world));
+            continue;
+        }
         if (d.driver == "livox") {
             if (d.livox.simulator.enabled) {
                 // The simulated device comes first, so it is up when its driver starts listening.

@@ -41,8 +41,13 @@ Status PeriodicDevice::produceAt(core::Stamp stamp) {
         return Status(StatusCode::Internal,
                       name_ + ": produceAt needs a configured, stopped device");
     }
+    offline_ = true;
     produce(stamp);
     return Status::ok();
+}
+
+core::Stamp PeriodicDevice::receiveTimeFor(core::Stamp stamp) const {
+    return offline_ ? stamp + completionDelay() : core::rigNow();
 }
 
 Status PeriodicDevice::stop() {

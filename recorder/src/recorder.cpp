@@ -4,7 +4,6 @@
 #include <pthread.h>
 #include <spdlog/spdlog.h>
 
-#include "livgm/recorder/ros2_encoding.hpp"
 
 namespace livgm::recorder {
 
@@ -32,42 +31,11 @@ void Recorder::start() {
     thread_ = std::thread([this] { run(); });
 }
 
-Result<uint16_t> Recorder::channelFor(const core::Message& message) {
-    if (auto it = channels_.find(message.topic); it != channels_.end()) return it->second;
-    const Ros2Schema& schema = ros2SchemaOf(message.payload);
-    auto schemaId = schemas_.find(schema.name);
-    if (schemaId == schemas_.end()) {
-        auto id = writer_.addSchema(schema.name, "ros2msg", schema.text);
-        if (!id.isOk()) return id.status();
-        schemaId = schemas_.emplace(schema.name, id.value()).first;
-    }
-    auto id = writer_.addChannel(message.topic, schemaId->second, "cdr",
-                                 {{"offered_qos_profiles", ros2SensorQosYaml()}});
-    if (!id.isOk()) return id.status();
-    channels_[message.topic] = id.value();
-    std::lock_guard lock(mutex_);
-    counters_.topics[message.topic].schema = schema.name;
-    return id.value();
-}
-
 Status Recorder::writeOne(const core::Message& message) {
-    auto channel = channelFor(message);
-    if (!channel.isOk()) return channel.status();
-    const auto payload = encodeCdr(message.payload);
-    const auto& header = message.header();
-    const auto toU64 = [](core::Stamp s) {
-        return static_cast<uint64_t>(std::max<int64_t>(0, s.nanoseconds()));
-    };
-    if (auto s = writer_.write(channel.value(), sequences_[channel.value()]++,
-                               toU64(header.receiveTime), toU64(header.stamp), payload);
-        !s.isOk()) {
-        return s;
-    }
+    if (auto s = writer_.write(message); !s.isOk()) return s;
     std::lock_guard lock(mutex_);
     ++counters_.messagesWritten;
-    auto& topic = counters_.topics[message.topic];
-    ++topic.messages;
-    topic.bytes += payload.size();
+    counters_.topics[message.topic] = writer_.topics().at(message.topic);
     counters_.fileBytes = writer_.bytesWritten();
     return Status::ok();
 }

@@ -21,7 +21,9 @@ struct Element {
 size_t sizeOf(const std::string& type) {
     if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
     if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") return 4;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+        type == "float32")
+        return 4;
     if (type == "double" || type == "float64") return 8;
     return 0;
 }
@@ -31,11 +33,31 @@ double readBinary(std::istream& in, const std::string& type) {
     in.read(b, static_cast<std::streamsize>(sizeOf(type)));
     if (type == "char" || type == "int8") return static_cast<int8_t>(b[0]);
     if (type == "uchar" || type == "uint8") return static_cast<uint8_t>(b[0]);
-    if (type == "short" || type == "int16") { int16_t v; std::memcpy(&v, b, 2); return v; }
-    if (type == "ushort" || type == "uint16") { uint16_t v; std::memcpy(&v, b, 2); return v; }
-    if (type == "int" || type == "int32") { int32_t v; std::memcpy(&v, b, 4); return v; }
-    if (type == "uint" || type == "uint32") { uint32_t v; std::memcpy(&v, b, 4); return v; }
-    if (type == "float" || type == "float32") { float v; std::memcpy(&v, b, 4); return v; }
+    if (type == "short" || type == "int16") {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+    }
+    if (type == "ushort" || type == "uint16") {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+    }
+    if (type == "int" || type == "int32") {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+    }
+    if (type == "uint" || type == "uint32") {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+    }
+    if (type == "float" || type == "float32") {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+    }
     double v;
     std::memcpy(&v, b, 8);
     return v;
@@ -59,7 +81,8 @@ core::Result<PlyMesh> readPlyMesh(const std::string& path) {
         std::istringstream words(line);
         std::string word;
         words >> word;
-        if (word == "format") words >> format;
+        if (word == "format")
+            words >> format;
         else if (word == "element") {
             Element e;
             words >> e.name >> e.count;
@@ -79,10 +102,12 @@ core::Result<PlyMesh> readPlyMesh(const std::string& path) {
         }
     }
     const bool ascii = format == "ascii";
-    if (!ascii && format != "binary_little_endian") return bad("format '" + format + "' is not supported (ascii or binary_little_endian)");
+    if (!ascii && format != "binary_little_endian")
+        return bad("format '" + format + "' is not supported (ascii or binary_little_endian)");
     PlyMesh mesh;
     for (const auto& e : elements) {
-        if (e.count > 50'000'000) return bad("element " + e.name + " claims " + std::to_string(e.count) + " entries");
+        if (e.count > 50'000'000)
+            return bad("element " + e.name + " claims " + std::to_string(e.count) + " entries");
         for (size_t i = 0; i < e.count; ++i) {
             std::istringstream row;
             if (ascii) {
@@ -103,8 +128,10 @@ core::Result<PlyMesh> readPlyMesh(const std::string& path) {
                     if (n > 64) return bad("a face with " + std::to_string(n) + " vertices");
                     std::vector<int> idx(n);
                     for (auto& k : idx) k = static_cast<int>(next(p.type));
-                    if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index")) {
-                        for (size_t k = 1; k + 1 < n; ++k) mesh.triangles.emplace_back(idx[0], idx[k], idx[k + 1]);
+                    if (e.name == "face" &&
+                        (p.name == "vertex_indices" || p.name == "vertex_index")) {
+                        for (size_t k = 1; k + 1 < n; ++k)
+                            mesh.triangles.emplace_back(idx[0], idx[k], idx[k + 1]);
                     }
                     continue;
                 }
@@ -119,7 +146,8 @@ core::Result<PlyMesh> readPlyMesh(const std::string& path) {
     }
     for (const auto& t : mesh.triangles) {
         for (int k = 0; k < 3; ++k) {
-            if (t[k] < 0 || static_cast<size_t>(t[k]) >= mesh.vertices.size()) return bad("a face refers to a missing vertex");
+            if (t[k] < 0 || static_cast<size_t>(t[k]) >= mesh.vertices.size())
+                return bad("a face refers to a missing vertex");
         }
     }
     if (mesh.triangles.empty()) return bad("the mesh has no faces");

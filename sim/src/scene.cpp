@@ -25,9 +25,12 @@ Material readMaterial(ConfigMap m) {
     Material mat;
     mat.name = m.requiredString("name");
     const std::string kind = m.optionalChoice("kind", {"diffuse", "glossy", "glass"}, "diffuse");
-    mat.kind = kind == "glossy" ? MaterialKind::Glossy : kind == "glass" ? MaterialKind::Glass : MaterialKind::Diffuse;
+    mat.kind = kind == "glossy"  ? MaterialKind::Glossy
+               : kind == "glass" ? MaterialKind::Glass
+                                 : MaterialKind::Diffuse;
     if (m.has("colour")) mat.colour = vec3(m, "colour", 0, 1);
-    const std::string pattern = m.optionalChoice("pattern", {"plain", "checker", "stripes", "bricks", "noise"}, "noise");
+    const std::string pattern =
+        m.optionalChoice("pattern", {"plain", "checker", "stripes", "bricks", "noise"}, "noise");
     mat.texture.pattern = pattern == "plain"     ? TexturePattern::Plain
                           : pattern == "checker" ? TexturePattern::Checker
                           : pattern == "stripes" ? TexturePattern::Stripes
@@ -47,7 +50,7 @@ Material readMaterial(ConfigMap m) {
 }
 
 class SceneReader {
-public:
+  public:
     SceneReader(Scene& scene, std::string folder) : scene_(scene), folder_(std::move(folder)) {}
 
     void read(ConfigMap root) {
@@ -55,7 +58,9 @@ public:
         scene_.description = root.optionalString("description", "");
         for (auto& m : root.optionalMapList("materials")) {
             Material mat = readMaterial(std::move(m));
-            if (indexOf_.count(mat.name)) throw ConfigError(scene_.sourceFile + ": material '" + mat.name + "' is defined twice");
+            if (indexOf_.count(mat.name))
+                throw ConfigError(scene_.sourceFile + ": material '" + mat.name +
+                                  "' is defined twice");
             indexOf_[mat.name] = static_cast<int>(scene_.materials.size());
             scene_.materials.push_back(std::move(mat));
         }
@@ -63,28 +68,34 @@ public:
         if (scene_.shapes.empty()) root.fail("shapes", "a scene needs at least one shape");
         auto walk = root.requiredMap("walk");
         for (const double xy : walk.requiredNumbers("waypoints", 0, -1e4, 1e4)) flat_.push_back(xy);
-        if (flat_.size() < 4 || flat_.size() % 2) walk.fail("waypoints", "give at least two [x, y] pairs, flattened: [x1, y1, x2, y2, ...]");
-        for (size_t i = 0; i < flat_.size(); i += 2) scene_.walk.waypoints.emplace_back(flat_[i], flat_[i + 1]);
+        if (flat_.size() < 4 || flat_.size() % 2)
+            walk.fail("waypoints",
+                      "give at least two [x, y] pairs, flattened: [x1, y1, x2, y2, ...]");
+        for (size_t i = 0; i < flat_.size(); i += 2)
+            scene_.walk.waypoints.emplace_back(flat_[i], flat_[i + 1]);
         scene_.walk.loop = walk.optionalBool("loop", true);
         scene_.walk.heightM = walk.optionalNumber("height_m", 0.2, 3, 1.4);
         walk.finish();
         root.finish();
     }
 
-private:
+  private:
     int material(ConfigMap& m) {
         const std::string name = m.requiredString("material");
         const auto it = indexOf_.find(name);
-        if (it == indexOf_.end()) m.fail("material", "no material named '" + name + "' is defined under materials:");
+        if (it == indexOf_.end())
+            m.fail("material", "no material named '" + name + "' is defined under materials:");
         return it->second;
     }
 
     void readShape(ConfigMap m) {
-        const std::string type = m.requiredChoice("type", {"room", "rectangle", "box", "cylinder", "sphere", "mesh"});
+        const std::string type =
+            m.requiredChoice("type", {"room", "rectangle", "box", "cylinder", "sphere", "mesh"});
         if (type == "room") {
             // A shell seen from inside: floor, walls and (unless open to the sky) a ceiling.
             const Eigen::Vector3d lo = vec3(m, "min"), hi = vec3(m, "max");
-            const int floor = materialKey(m, "floor_material"), walls = materialKey(m, "wall_material");
+            const int floor = materialKey(m, "floor_material"),
+                      walls = materialKey(m, "wall_material");
             const bool open = m.optionalBool("open_top", false);
             const int ceiling = open ? -1 : materialKey(m, "ceiling_material");
             const Eigen::Vector3d size = hi - lo;
@@ -102,11 +113,13 @@ private:
         } else if (type == "box") {
             const int mat = material(m);
             const Eigen::Vector3d centre = vec3(m, "centre"), size = vec3(m, "size", 0.001, 1e4);
-            add(makeBox(centre, size, m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180, false, mat));
+            add(makeBox(centre, size, m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180, false,
+                        mat));
         } else if (type == "cylinder") {
             const int mat = material(m);
             const Eigen::Vector3d base = vec3(m, "base");
-            add(makeCylinder(base, m.requiredNumber("radius", 0.001, 1e3), m.requiredNumber("height", 0.001, 1e3), mat));
+            add(makeCylinder(base, m.requiredNumber("radius", 0.001, 1e3),
+                             m.requiredNumber("height", 0.001, 1e3), mat));
         } else if (type == "sphere") {
             const int mat = material(m);
             const Eigen::Vector3d centre = vec3(m, "centre");
@@ -117,10 +130,12 @@ private:
             const std::string path = file.front() == '/' ? file : folder_ + "/" + file;
             auto mesh = readPlyMesh(path);
             if (!mesh.isOk()) m.fail("file", mesh.status().message());
-            const Eigen::Vector3d position = m.has("position") ? vec3(m, "position") : Eigen::Vector3d::Zero();
+            const Eigen::Vector3d position =
+                m.has("position") ? vec3(m, "position") : Eigen::Vector3d::Zero();
             const double scale = m.optionalNumber("scale", 1e-4, 1e4, 1);
             const Eigen::Matrix3d yaw =
-                Eigen::AngleAxisd(m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180, Eigen::Vector3d::UnitZ())
+                Eigen::AngleAxisd(m.optionalNumber("yaw_deg", -360, 360, 0) * M_PI / 180,
+                                  Eigen::Vector3d::UnitZ())
                     .toRotationMatrix();
             for (auto& v : mesh->vertices) v = position + yaw * (scale * v);
             add(makeMesh(std::move(mesh->vertices), std::move(mesh->triangles), mat));
@@ -131,7 +146,8 @@ private:
     int materialKey(ConfigMap& m, const std::string& key) {
         const std::string name = m.requiredString(key);
         const auto it = indexOf_.find(name);
-        if (it == indexOf_.end()) m.fail(key, "no material named '" + name + "' is defined under materials:");
+        if (it == indexOf_.end())
+            m.fail(key, "no material named '" + name + "' is defined under materials:");
         return it->second;
     }
 
@@ -145,11 +161,35 @@ private:
 
 }  // namespace
 
-std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double maxRange) const {
+void Scene::index() {
+    boxes_.clear();
+    for (const auto& s : shapes) boxes_.push_back(s->bounds());
+}
+
+namespace {
+// Slab test of a ray against a box, with the direction's inverse computed once per ray.
+bool mayHit(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+            double limit) {
+    double t0 = 0, t1 = limit;
+    for (int i = 0; i < 3; ++i) {
+        double a = (box.min()[i] - 1e-6 - o[i]) * inv[i], b = (box.max()[i] + 1e-6 - o[i]) * inv[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a), t1 = std::min(t1, b);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+}  // namespace
+
+std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                         double maxRange) const {
     std::optional<ShapeHit> best;
     const Shape* bestShape = nullptr;
     double limit = maxRange;
-    for (const auto& shape : shapes) {
+    const Eigen::Vector3d inv = d.cwiseInverse();
+    for (size_t i = 0; i < shapes.size(); ++i) {
+        const auto& shape = shapes[i];
+        if (i < boxes_.size() && !mayHit(boxes_[i], o, inv, limit)) continue;
         if (auto hit = shape->intersect(o, d, limit)) {
             limit = hit->t;
             best = hit;
@@ -157,7 +197,8 @@ std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::
         }
     }
     if (!best) return std::nullopt;
-    return SceneHit{best->t, o + best->t * d, best->normal, best->u, best->v, &materials[bestShape->material()]};
+    return SceneHit{best->t, o + best->t * d, best->normal,
+                    best->u, best->v,         &materials[bestShape->material()]};
 }
 
 Eigen::AlignedBox3d Scene::bounds() const {
@@ -170,7 +211,9 @@ core::Result<std::shared_ptr<const Scene>> loadScene(const std::string& path) {
     auto scene = std::make_shared<Scene>();
     scene->sourceFile = path;
     try {
-        SceneReader(*scene, std::filesystem::path(path).parent_path().string()).read(ConfigMap::loadFile(path));
+        SceneReader(*scene, std::filesystem::path(path).parent_path().string())
+            .read(ConfigMap::loadFile(path));
+        scene->index();
     } catch (const ConfigError& e) {
         return core::Status(core::StatusCode::InvalidInput, e.what());
     } catch (const YAML::Exception& e) {
@@ -201,8 +244,9 @@ core::Result<std::shared_ptr<const Scene>> loadNamedScene(const std::string& nam
     if (!std::filesystem::exists(path)) {
         std::string known;
         for (const auto& n : sceneNames()) known += (known.empty() ? "" : ", ") + n;
-        return core::Status(core::StatusCode::NotFound,
-                            "there is no scene '" + name + "' in " + sceneFolder() + "; the scenes are: " + known);
+        return core::Status(
+            core::StatusCode::NotFound,
+            "there is no scene '" + name + "' in " + sceneFolder() + "; the scenes are: " + known);
     }
     return loadScene(path);
 }

@@ -10,8 +10,9 @@ namespace {
 constexpr double kEpsilon = 1e-9;
 
 class Rectangle final : public Shape {
-public:
-    Rectangle(const Eigen::Vector3d& corner, const Eigen::Vector3d& edgeU, const Eigen::Vector3d& edgeV, int material)
+  public:
+    Rectangle(const Eigen::Vector3d& corner, const Eigen::Vector3d& edgeU,
+              const Eigen::Vector3d& edgeV, int material)
         : Shape(material),
           corner_(corner),
           u_(edgeU.normalized()),
@@ -20,7 +21,8 @@ public:
           sizeV_(edgeV.norm()),
           normal_(u_.cross(v_).normalized()) {}
 
-    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const override {
+    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                      double tMax) const override {
         const double denom = normal_.dot(d);
         if (std::abs(denom) < kEpsilon) return std::nullopt;
         const double t = normal_.dot(corner_ - o) / denom;
@@ -34,14 +36,17 @@ public:
 
     Eigen::AlignedBox3d bounds() const override {
         Eigen::AlignedBox3d box(corner_);
-        box.extend(corner_ + sizeU_ * u_).extend(corner_ + sizeV_ * v_).extend(corner_ + sizeU_ * u_ + sizeV_ * v_);
+        box.extend(corner_ + sizeU_ * u_)
+            .extend(corner_ + sizeV_ * v_)
+            .extend(corner_ + sizeU_ * u_ + sizeV_ * v_);
         return box;
     }
 
     void sample(double spacing, std::vector<SurfaceSample>& out) const override {
         for (double a = spacing / 2; a < sizeU_; a += spacing) {
             for (double b = spacing / 2; b < sizeV_; b += spacing) {
-                out.push_back({corner_ + a * u_ + b * v_, normal_, a + corner_.dot(u_), b + corner_.dot(v_)});
+                out.push_back(
+                    {corner_ + a * u_ + b * v_, normal_, a + corner_.dot(u_), b + corner_.dot(v_)});
             }
         }
     }
@@ -52,16 +57,20 @@ public:
 };
 
 class Box final : public Shape {
-public:
-    Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double yaw, bool inside, int material)
+  public:
+    Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, double yaw, bool inside,
+        int material)
         : Shape(material), centre_(centre), half_(size / 2), inside_(inside) {
         rotation_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     }
 
-    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const override {
+    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                      double tMax) const override {
         // Slab test in the box's own frame.
-        const Eigen::Vector3d lo = rotation_.transpose() * (o - centre_), ld = rotation_.transpose() * d;
-        double tNear = -std::numeric_limits<double>::infinity(), tFar = std::numeric_limits<double>::infinity();
+        const Eigen::Vector3d lo = rotation_.transpose() * (o - centre_),
+                              ld = rotation_.transpose() * d;
+        double tNear = -std::numeric_limits<double>::infinity(),
+               tFar = std::numeric_limits<double>::infinity();
         int nearAxis = 0, farAxis = 0;
         for (int i = 0; i < 3; ++i) {
             if (std::abs(ld[i]) < kEpsilon) {
@@ -115,7 +124,7 @@ public:
         }
     }
 
-private:
+  private:
     std::pair<double, double> faceCoordinates(const Eigen::Vector3d& local, int axis) const {
         if (axis == 0) return {local.y() + half_.y(), local.z() + half_.z()};
         if (axis == 1) return {local.x() + half_.x(), local.z() + half_.z()};
@@ -127,21 +136,24 @@ private:
 };
 
 class Cylinder final : public Shape {
-public:
+  public:
     Cylinder(const Eigen::Vector3d& base, double radius, double height, int material)
         : Shape(material), base_(base), radius_(radius), height_(height) {}
 
-    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const override {
+    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                      double tMax) const override {
         std::optional<ShapeHit> best;
         const Eigen::Vector2d oc = o.head<2>() - base_.head<2>(), dxy = d.head<2>();
-        const double a = dxy.squaredNorm(), b = 2 * oc.dot(dxy), c = oc.squaredNorm() - radius_ * radius_;
+        const double a = dxy.squaredNorm(), b = 2 * oc.dot(dxy),
+                     c = oc.squaredNorm() - radius_ * radius_;
         const double disc = b * b - 4 * a * c;
         if (a > kEpsilon && disc >= 0) {
             const double t = (-b - std::sqrt(disc)) / (2 * a);
             const double z = o.z() + t * d.z() - base_.z();
             if (t > kEpsilon && t < tMax && z >= 0 && z <= height_) {
                 const Eigen::Vector3d p = o + t * d;
-                const Eigen::Vector3d n = Eigen::Vector3d(p.x() - base_.x(), p.y() - base_.y(), 0) / radius_;
+                const Eigen::Vector3d n =
+                    Eigen::Vector3d(p.x() - base_.x(), p.y() - base_.y(), 0) / radius_;
                 best = ShapeHit{t, n, std::atan2(n.y(), n.x()) * radius_, z};
             }
         }
@@ -168,7 +180,8 @@ public:
             const double angle = 2 * M_PI * (i + 0.5) / around;
             const Eigen::Vector3d n(std::cos(angle), std::sin(angle), 0);
             for (double z = spacing / 2; z < height_; z += spacing) {
-                out.push_back({base_ + radius_ * n + Eigen::Vector3d(0, 0, z), n, angle * radius_, z});
+                out.push_back(
+                    {base_ + radius_ * n + Eigen::Vector3d(0, 0, z), n, angle * radius_, z});
             }
         }
         for (double x = -radius_; x <= radius_; x += spacing) {
@@ -180,17 +193,18 @@ public:
         }
     }
 
-private:
+  private:
     Eigen::Vector3d base_;
     double radius_, height_;
 };
 
 class Sphere final : public Shape {
-public:
+  public:
     Sphere(const Eigen::Vector3d& centre, double radius, int material)
         : Shape(material), centre_(centre), radius_(radius) {}
 
-    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const override {
+    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                      double tMax) const override {
         const Eigen::Vector3d oc = o - centre_;
         const double b = oc.dot(d), c = oc.squaredNorm() - radius_ * radius_;
         const double disc = b * b - c;
@@ -198,39 +212,45 @@ public:
         const double t = -b - std::sqrt(disc);
         if (t <= kEpsilon || t >= tMax) return std::nullopt;
         const Eigen::Vector3d n = (o + t * d - centre_) / radius_;
-        return ShapeHit{t, n, std::atan2(n.y(), n.x()) * radius_, std::asin(std::clamp(n.z(), -1.0, 1.0)) * radius_};
+        return ShapeHit{t, n, std::atan2(n.y(), n.x()) * radius_,
+                        std::asin(std::clamp(n.z(), -1.0, 1.0)) * radius_};
     }
 
     Eigen::AlignedBox3d bounds() const override {
-        return Eigen::AlignedBox3d(centre_ - Eigen::Vector3d::Constant(radius_), centre_ + Eigen::Vector3d::Constant(radius_));
+        return Eigen::AlignedBox3d(centre_ - Eigen::Vector3d::Constant(radius_),
+                                   centre_ + Eigen::Vector3d::Constant(radius_));
     }
 
     void sample(double spacing, std::vector<SurfaceSample>& out) const override {
         const int rings = std::max(4, static_cast<int>(std::ceil(M_PI * radius_ / spacing)));
         for (int r = 0; r < rings; ++r) {
             const double lat = -M_PI / 2 + M_PI * (r + 0.5) / rings;
-            const int around = std::max(4, static_cast<int>(std::ceil(2 * M_PI * radius_ * std::cos(lat) / spacing)));
+            const int around = std::max(
+                4, static_cast<int>(std::ceil(2 * M_PI * radius_ * std::cos(lat) / spacing)));
             for (int i = 0; i < around; ++i) {
                 const double lon = -M_PI + 2 * M_PI * (i + 0.5) / around;
-                const Eigen::Vector3d n(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+                const Eigen::Vector3d n(std::cos(lat) * std::cos(lon),
+                                        std::cos(lat) * std::sin(lon), std::sin(lat));
                 out.push_back({centre_ + radius_ * n, n, lon * radius_, lat * radius_});
             }
         }
     }
 
-private:
+  private:
     Eigen::Vector3d centre_;
     double radius_;
 };
 
 class Mesh final : public Shape {
-public:
-    Mesh(std::vector<Eigen::Vector3d> vertices, std::vector<Eigen::Vector3i> triangles, int material)
+  public:
+    Mesh(std::vector<Eigen::Vector3d> vertices, std::vector<Eigen::Vector3i> triangles,
+         int material)
         : Shape(material), vertices_(std::move(vertices)), triangles_(std::move(triangles)) {
         for (const auto& v : vertices_) bounds_.extend(v);
     }
 
-    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const override {
+    std::optional<ShapeHit> intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                      double tMax) const override {
         if (!hitsBounds(o, d, tMax)) return std::nullopt;
         std::optional<ShapeHit> best;
         for (const auto& tri : triangles_) {
@@ -263,10 +283,12 @@ public:
             const Eigen::Vector3d& a = vertices_[tri[0]];
             const Eigen::Vector3d e1 = vertices_[tri[1]] - a, e2 = vertices_[tri[2]] - a;
             const Eigen::Vector3d n = e1.cross(e2).normalized();
-            const int steps = std::max(1, static_cast<int>(std::ceil(std::max(e1.norm(), e2.norm()) / spacing)));
+            const int steps =
+                std::max(1, static_cast<int>(std::ceil(std::max(e1.norm(), e2.norm()) / spacing)));
             for (int i = 0; i < steps; ++i) {
                 for (int j = 0; i + j < steps; ++j) {
-                    const Eigen::Vector3d p = a + e1 * ((i + 1.0 / 3) / steps) + e2 * ((j + 1.0 / 3) / steps);
+                    const Eigen::Vector3d p =
+                        a + e1 * ((i + 1.0 / 3) / steps) + e2 * ((j + 1.0 / 3) / steps);
                     const auto [u, v] = planarCoordinates(p, n);
                     out.push_back({p, n, u, v});
                 }
@@ -274,7 +296,7 @@ public:
         }
     }
 
-private:
+  private:
     bool hitsBounds(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double tMax) const {
         double t0 = 0, t1 = tMax;
         for (int i = 0; i < 3; ++i) {
@@ -287,7 +309,8 @@ private:
         return true;
     }
     // Texture coordinates: the point projected onto the plane that the normal faces most.
-    static std::pair<double, double> planarCoordinates(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+    static std::pair<double, double> planarCoordinates(const Eigen::Vector3d& p,
+                                                       const Eigen::Vector3d& n) {
         const Eigen::Vector3d a = n.cwiseAbs();
         if (a.x() >= a.y() && a.x() >= a.z()) return {p.y(), p.z()};
         if (a.y() >= a.z()) return {p.x(), p.z()};
@@ -300,17 +323,22 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Shape> makeRectangle(const Eigen::Vector3d& c, const Eigen::Vector3d& u, const Eigen::Vector3d& v, int m) {
+std::unique_ptr<Shape> makeRectangle(const Eigen::Vector3d& c, const Eigen::Vector3d& u,
+                                     const Eigen::Vector3d& v, int m) {
     return std::make_unique<Rectangle>(c, u, v, m);
 }
-std::unique_ptr<Shape> makeBox(const Eigen::Vector3d& c, const Eigen::Vector3d& s, double yaw, bool inside, int m) {
+std::unique_ptr<Shape> makeBox(const Eigen::Vector3d& c, const Eigen::Vector3d& s, double yaw,
+                               bool inside, int m) {
     return std::make_unique<Box>(c, s, yaw, inside, m);
 }
 std::unique_ptr<Shape> makeCylinder(const Eigen::Vector3d& b, double r, double h, int m) {
     return std::make_unique<Cylinder>(b, r, h, m);
 }
-std::unique_ptr<Shape> makeSphere(const Eigen::Vector3d& c, double r, int m) { return std::make_unique<Sphere>(c, r, m); }
-std::unique_ptr<Shape> makeMesh(std::vector<Eigen::Vector3d> v, std::vector<Eigen::Vector3i> t, int m) {
+std::unique_ptr<Shape> makeSphere(const Eigen::Vector3d& c, double r, int m) {
+    return std::make_unique<Sphere>(c, r, m);
+}
+std::unique_ptr<Shape> makeMesh(std::vector<Eigen::Vector3d> v, std::vector<Eigen::Vector3i> t,
+                                int m) {
     return std::make_unique<Mesh>(std::move(v), std::move(t), m);
 }
 

@@ -9,41 +9,43 @@ namespace livgm::sim {
 namespace {
 
 Eigen::Matrix3d yawPitchRoll(double yaw, double pitch, double roll) {
-    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+    return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
         .toRotationMatrix();
 }
 
 class Still final : public Trajectory {
-public:
+  public:
     explicit Still(const Eigen::Vector3d& p) : p_(p) {}
     RigPose poseAt(double) const override { return {p_, Eigen::Matrix3d::Identity()}; }
 
-private:
+  private:
     Eigen::Vector3d p_;
 };
 
 class CircleWalk final : public Trajectory {
-public:
+  public:
     CircleWalk(const Eigen::Vector3d& centre, double radius, double speed)
         : centre_(centre), radius_(radius), speed_(speed) {}
     RigPose poseAt(double t) const override {
         // A circle with a person's ~1.8 Hz gait: sway, bob, pitch and roll.
         const double a = speed_ / radius_ * t, gait = 2 * M_PI * 1.8 * t;
         const Eigen::Vector3d lateral(std::cos(a), std::sin(a), 0);
-        const Eigen::Vector3d p = centre_ + radius_ * lateral + 0.02 * std::sin(gait / 2) * lateral +
+        const Eigen::Vector3d p = centre_ + radius_ * lateral +
+                                  0.02 * std::sin(gait / 2) * lateral +
                                   Eigen::Vector3d(0, 0, 0.015 * std::sin(gait));
-        return {p, yawPitchRoll(a + M_PI / 2 + 0.05 * std::sin(gait / 2), 0.04 * std::sin(gait + 0.3),
-                                0.03 * std::sin(gait / 2 + 0.7))};
+        return {p, yawPitchRoll(a + M_PI / 2 + 0.05 * std::sin(gait / 2),
+                                0.04 * std::sin(gait + 0.3), 0.03 * std::sin(gait / 2 + 0.7))};
     }
 
-private:
+  private:
     Eigen::Vector3d centre_;
     double radius_, speed_;
 };
 
 class HandheldWalk final : public Trajectory {
-public:
+  public:
     HandheldWalk(const WalkPath& path, double speed, uint64_t seed) : height_(path.heightM) {
         // Control points: closed loops wrap around; open paths repeat their ends so the spline
         // starts and stops at them.
@@ -91,13 +93,16 @@ public:
         const Eigen::Vector2d left(-std::sin(heading), std::cos(heading));
         const Eigen::Vector2d sway = g * 0.02 * std::sin(step / 2 + phases_[0]) * left;
         const double z = height_ + g * 0.015 * std::sin(step + phases_[1]);
-        const double yaw = heading + g * (0.035 * std::sin(step / 2 + phases_[2]) + 0.14 * std::sin(2 * M_PI * 0.07 * t + phases_[3]));
-        const double pitch = g * 0.035 * std::sin(step + phases_[4]) + 0.05 * std::sin(2 * M_PI * 0.05 * t + phases_[5]);
+        const double yaw = heading + g * (0.035 * std::sin(step / 2 + phases_[2]) +
+                                          0.14 * std::sin(2 * M_PI * 0.07 * t + phases_[3]));
+        const double pitch = g * 0.035 * std::sin(step + phases_[4]) +
+                             0.05 * std::sin(2 * M_PI * 0.05 * t + phases_[5]);
         const double roll = g * 0.025 * std::sin(step / 2 + phases_[6]);
-        return {Eigen::Vector3d(p.x() + sway.x(), p.y() + sway.y(), z), yawPitchRoll(yaw, pitch, roll)};
+        return {Eigen::Vector3d(p.x() + sway.x(), p.y() + sway.y(), z),
+                yawPitchRoll(yaw, pitch, roll)};
     }
 
-private:
+  private:
     static double walkedTime(double t) {
         if (t <= 1) return 0;
         if (t >= 3) return 1 + (t - 3);
@@ -112,9 +117,12 @@ private:
     }
     Eigen::Vector2d derivative(size_t i, double u) const {
         const double u2 = u * u;
-        const double d0 = -(1 - u) * (1 - u) / 2, d1 = (3 * u2 - 4 * u) / 2, d2 = (-3 * u2 + 2 * u + 1) / 2, d3 = u2 / 2;
-        Eigen::Vector2d d = d0 * ctrl_[i] + d1 * ctrl_[i + 1] + d2 * ctrl_[i + 2] + d3 * ctrl_[i + 3];
-        if (d.squaredNorm() < 1e-12) d = ctrl_[std::min(i + 3, ctrl_.size() - 1)] - ctrl_[i];  // at a stop
+        const double d0 = -(1 - u) * (1 - u) / 2, d1 = (3 * u2 - 4 * u) / 2,
+                     d2 = (-3 * u2 + 2 * u + 1) / 2, d3 = u2 / 2;
+        Eigen::Vector2d d =
+            d0 * ctrl_[i] + d1 * ctrl_[i + 1] + d2 * ctrl_[i + 2] + d3 * ctrl_[i + 3];
+        if (d.squaredNorm() < 1e-12)
+            d = ctrl_[std::min(i + 3, ctrl_.size() - 1)] - ctrl_[i];  // at a stop
         return d;
     }
 
@@ -127,7 +135,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Trajectory> makeStill(const Eigen::Vector3d& p) { return std::make_unique<Still>(p); }
+std::unique_ptr<Trajectory> makeStill(const Eigen::Vector3d& p) {
+    return std::make_unique<Still>(p);
+}
 std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& c, double r, double v) {
     return std::make_unique<CircleWalk>(c, r, v);
 }

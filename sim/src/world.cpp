@@ -9,18 +9,20 @@ Eigen::Isometry3d toIsometry(const core::Extrinsic& e) {
     const double r = e.rotationRpyDeg[0] * M_PI / 180, p = e.rotationRpyDeg[1] * M_PI / 180,
                  y = e.rotationRpyDeg[2] * M_PI / 180;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
+    t.linear() = (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
     t.translation() = Eigen::Vector3d(e.translation[0], e.translation[1], e.translation[2]);
     return t;
 }
 
-World::World(std::shared_ptr<const Scene> scene, std::unique_ptr<Trajectory> trajectory, core::Stamp origin,
-             uint64_t seed)
+World::World(std::shared_ptr<const Scene> scene, std::unique_ptr<Trajectory> trajectory,
+             core::Stamp origin, uint64_t seed)
     : scene_(std::move(scene)), trajectory_(std::move(trajectory)), origin_(origin), seed_(seed) {}
 
-core::Result<std::shared_ptr<const World>> World::fromDescription(const core::WorldDescription& d, core::Stamp origin) {
+core::Result<std::shared_ptr<const World>> World::fromDescription(const core::WorldDescription& d,
+                                                                  core::Stamp origin) {
     auto scene = loadNamedScene(d.scene);
     if (!scene.isOk()) return scene.status();
     const auto& walk = scene.value()->walk;
@@ -37,14 +39,18 @@ core::Result<std::shared_ptr<const World>> World::fromDescription(const core::Wo
     } else {
         trajectory = makeHandheldWalk(walk, d.speedMps, d.seed);
     }
-    return std::make_shared<const World>(std::move(scene).value(), std::move(trajectory), origin, d.seed);
+    return std::make_shared<const World>(std::move(scene).value(), std::move(trajectory), origin,
+                                         d.seed);
 }
 
 RigPose World::poseAtSeconds(double t) const { return trajectory_->poseAt(t); }
 
-RigPose World::poseAt(core::Stamp stamp) const { return poseAtSeconds(core::toSeconds(stamp - origin_)); }
+RigPose World::poseAt(core::Stamp stamp) const {
+    return poseAtSeconds(core::toSeconds(stamp - origin_));
+}
 
-std::pair<Eigen::Vector3d, Eigen::Vector3d> World::velocityAndAccelerationAt(core::Stamp stamp) const {
+std::pair<Eigen::Vector3d, Eigen::Vector3d> World::velocityAndAccelerationAt(
+    core::Stamp stamp) const {
     const double t = core::toSeconds(stamp - origin_), h = 1e-3;
     const Eigen::Vector3d a = poseAtSeconds(t - h).position, b = poseAtSeconds(t).position,
                           c = poseAtSeconds(t + h).position;
@@ -56,23 +62,29 @@ BodyMotion World::motionAt(core::Stamp stamp, const Eigen::Vector3d& leverArm) c
     // IMU's noise while staying clear of rounding. The lever-arm point is differentiated as a
     // point of its own, which brings in the centripetal and tangential terms exactly.
     const double t = core::toSeconds(stamp - origin_), h = 1e-3;
-    const RigPose before = poseAtSeconds(t - h), now = poseAtSeconds(t), after = poseAtSeconds(t + h);
+    const RigPose before = poseAtSeconds(t - h), now = poseAtSeconds(t),
+                  after = poseAtSeconds(t + h);
     const auto at = [&](const RigPose& p) { return p.position + p.orientation * leverArm; };
     const Eigen::Vector3d acceleration = (at(after) - 2 * at(now) + at(before)) / (h * h);
     const Eigen::AngleAxisd delta(before.orientation.transpose() * after.orientation);
     BodyMotion motion;
-    motion.angularVelocity = now.orientation.transpose() * before.orientation * (delta.axis() * delta.angle() / (2 * h));
-    motion.specificForce = now.orientation.transpose() * (acceleration + Eigen::Vector3d(0, 0, kGravity));
+    motion.angularVelocity =
+        now.orientation.transpose() * before.orientation * (delta.axis() * delta.angle() / (2 * h));
+    motion.specificForce =
+        now.orientation.transpose() * (acceleration + Eigen::Vector3d(0, 0, kGravity));
     return motion;
 }
 
-std::optional<SurfaceHit> World::raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange) const {
+std::optional<SurfaceHit> World::raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                         double maxRange) const {
     const auto hit = scene_->intersect(from, dir, maxRange);
     if (!hit) return std::nullopt;
-    return SurfaceHit{hit->range, shade(*hit->material, hit->u, hit->v, hit->normal, dir), hit->material->reflectivity};
+    return SurfaceHit{hit->range, shade(*hit->material, hit->u, hit->v, hit->normal, dir),
+                      hit->material->reflectivity};
 }
 
-std::optional<SurfaceHit> World::lidarReturn(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange,
+std::optional<SurfaceHit> World::lidarReturn(const Eigen::Vector3d& from,
+                                             const Eigen::Vector3d& dir, double maxRange,
                                              double uniform) const {
     double travelled = 0;
     Eigen::Vector3d origin = from;
@@ -86,7 +98,8 @@ std::optional<SurfaceHit> World::lidarReturn(const Eigen::Vector3d& from, const 
         }
         if (m.glassLidar == GlassLidar::Noisy && uniform < 0.5) {
             // A weak, misplaced echo off the pane: up to 30 cm in front of it.
-            return SurfaceHit{std::max(0.05, range - 0.6 * uniform), albedo(m, hit->u, hit->v), 0.05};
+            return SurfaceHit{std::max(0.05, range - 0.6 * uniform), albedo(m, hit->u, hit->v),
+                              0.05};
         }
         // Transparent: the beam goes on behind the glass.
         travelled = range + 1e-4;

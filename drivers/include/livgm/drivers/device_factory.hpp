@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "livgm/core/rig_description.hpp"
@@ -11,6 +12,14 @@
 
 namespace livgm::drivers {
 
-core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::RigDescription& rig);
+// Live: real drivers and simulated devices on the rig clock. Offline: every device simulated,
+// for generating a session faster than real time (a livox LiDAR with a simulator becomes its
+// scan model directly, without the protocol in between; a real device is an error).
+enum class DeviceMode { Live, Offline };
+
+// `worldOrigin`: the rig time at which the simulated world's trajectory starts.
+core::Result<std::vector<std::unique_ptr<Device>>> createDevices(const core::RigDescription& rig,
+                                                                 DeviceMode mode = DeviceMode::Live,
+                                                                 std::optional<core::Stamp> worldOrigin = {});
 
 }  // namespace livgm::drivers

@@ -32,13 +32,19 @@ class PeriodicDevice : public Device {
     // device must be configured and not running.
     core::Status produceAt(core::Stamp stamp);
 
+    core::Duration period() const { return period_; }
+    core::Stamp gridOrigin() const { return gridOrigin_; }
+    // How long after its stamp a sample is complete: a LiDAR scan is stamped at its first
+    // point but exists only once its last point is measured.
+    virtual core::Duration completionDelay() const { return core::Duration(0); }
+
   protected:
     // Called on the device thread once per grid point, in real time. `stamp` is the sample's
     // measurement time on the rig clock; publish through bus().
     virtual void produce(core::Stamp stamp) = 0;
-    // How long after its stamp a sample is complete: a LiDAR scan is stamped at its first
-    // point but exists only once its last point is measured.
-    virtual core::Duration completionDelay() const { return core::Duration(0); }
+    // The receive time of the sample of `stamp`: the rig clock when running live; stamp plus
+    // completion delay when produced off the clock, so offline sessions are repeatable.
+    core::Stamp receiveTimeFor(core::Stamp stamp) const;
     core::Bus& bus() { return *bus_; }
 
   private:
@@ -53,6 +59,7 @@ class PeriodicDevice : public Device {
     std::mutex mutex_;
     std::condition_variable wake_;
     bool stopRequested_ = false;
+    std::atomic<bool> offline_{false};
 };
 
 }  // namespace livgm::drivers

@@ -11,7 +11,7 @@
 
 #include "livgm/core/bus.hpp"
 #include "livgm/core/status.hpp"
-#include "livgm/recorder/mcap_writer.hpp"
+#include "livgm/recorder/log_writer.hpp"
 
 namespace livgm::recorder {
 
@@ -20,12 +20,6 @@ struct RecorderOptions {
     McapWriterOptions mcap;
     // A chunk still open after this long is written anyway: it bounds what a crash can lose.
     core::Duration maxChunkAge = std::chrono::seconds(1);
-};
-
-struct TopicCounters {
-    std::string schema;
-    uint64_t messages = 0;
-    uint64_t bytes = 0;
 };
 
 struct RecorderCounters {
@@ -53,15 +47,11 @@ class Recorder {
     Recorder(RecorderOptions options, std::shared_ptr<core::MessageQueue> queue);
     void run();
     core::Status writeOne(const core::Message& message);
-    core::Result<uint16_t> channelFor(const core::Message& message);
 
     RecorderOptions options_;
     std::shared_ptr<core::MessageQueue> queue_;
-    McapWriter writer_;
+    LogWriter writer_;
     std::thread thread_;
-    std::map<std::string, uint16_t> channels_;
-    std::map<std::string, uint16_t> schemas_;
-    std::map<uint16_t, uint32_t> sequences_;
 
     mutable std::mutex mutex_;
     RecorderCounters counters_;

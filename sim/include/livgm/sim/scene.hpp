@@ -29,7 +29,7 @@ struct WalkPath {
 };
 
 class Scene {
-public:
+  public:
     std::string name;
     std::string description;
     std::string sourceFile;
@@ -38,8 +38,16 @@ public:
     WalkPath walk;
 
     // The nearest surface along a unit ray, any material.
-    std::optional<SceneHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, double maxRange) const;
+    std::optional<SceneHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                      double maxRange) const;
     Eigen::AlignedBox3d bounds() const;
+
+    // Caches each shape's bounding box, for the cheap test that rules most shapes out of a ray.
+    // Called once the shapes are in place.
+    void index();
+
+  private:
+    std::vector<Eigen::AlignedBox3d> boxes_;
 };
 
 // Reads a scene file; every error names the file, line and key.

@@ -17,14 +17,15 @@ struct RigPose {
 };
 
 class Trajectory {
-public:
+  public:
     virtual ~Trajectory() = default;
     // `t`: seconds since the start.
     virtual RigPose poseAt(double t) const = 0;
 };
 
 std::unique_ptr<Trajectory> makeStill(const Eigen::Vector3d& position);
-std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& centre, double radius, double speedMps);
+std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& centre, double radius,
+                                           double speedMps);
 // Stands still for 1 s, speeds up over 2 s, then walks at `speedMps` (0.5–1.5 is a person's
 // pace) along a uniform cubic B-spline whose control points are the walk's waypoints. The gait
 // (bob, sway, pitch, roll, a slow look around) takes its phases from `seed`.

@@ -30,13 +30,13 @@ inline constexpr double kGravity = 9.80665;
 
 // Thread-safe: const after construction.
 class World {
-public:
-    World(std::shared_ptr<const Scene> scene, std::unique_ptr<Trajectory> trajectory, core::Stamp origin,
-          uint64_t seed);
+  public:
+    World(std::shared_ptr<const Scene> scene, std::unique_ptr<Trajectory> trajectory,
+          core::Stamp origin, uint64_t seed);
 
     // A world as a rig file's `world:` section describes it.
-    static core::Result<std::shared_ptr<const World>> fromDescription(const core::WorldDescription& description,
-                                                                      core::Stamp origin);
+    static core::Result<std::shared_ptr<const World>> fromDescription(
+        const core::WorldDescription& description, core::Stamp origin);
 
     core::Stamp origin() const { return origin_; }
     uint64_t seed() const { return seed_; }
@@ -47,16 +47,18 @@ public:
     std::pair<Eigen::Vector3d, Eigen::Vector3d> velocityAndAccelerationAt(core::Stamp stamp) const;
     // At a point `leverArm` (body frame) of the rig: the rotation rate and the specific force,
     // which then includes the centripetal and tangential terms of the lever arm.
-    BodyMotion motionAt(core::Stamp stamp, const Eigen::Vector3d& leverArm = Eigen::Vector3d::Zero()) const;
+    BodyMotion motionAt(core::Stamp stamp,
+                        const Eigen::Vector3d& leverArm = Eigen::Vector3d::Zero()) const;
 
     // What a camera ray sees: the nearest surface, glass included.
-    std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange) const;
+    std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                      double maxRange) const;
     // What a LiDAR beam returns: it passes through transparent glass; `noise` in [0, 1) draws
     // whether noisy glass returns (half the time, from somewhere in front of the pane).
-    std::optional<SurfaceHit> lidarReturn(const Eigen::Vector3d& from, const Eigen::Vector3d& dir, double maxRange,
-                                          double uniform) const;
+    std::optional<SurfaceHit> lidarReturn(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                          double maxRange, double uniform) const;
 
-private:
+  private:
     RigPose poseAtSeconds(double t) const;
     std::shared_ptr<const Scene> scene_;
     std::unique_ptr<Trajectory> trajectory_;
