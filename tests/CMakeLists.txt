@@ -8,6 +8,10 @@ add_test(NAME cli_bad_input_and_help
 add_test(NAME module_boundaries
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/module_boundaries.sh ${PROJECT_SOURCE_DIR})
 
+add_test(NAME sim_world_sessions
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_world_test.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_world)
+
 # hw/rigs/sim.yaml binds fixed loopback ports (the Avia's 65000, discovery 55000), so the tests
 # that record it take turns.
 set_tests_properties(cli_bad_input_and_help PROPERTIES RESOURCE_LOCK sim_rig_ports)

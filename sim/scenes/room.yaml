@@ -17,7 +17,7 @@ shapes:
   - {type: box, centre: [1.5, 5.5, 0.37], size: [1.6, 0.8, 0.74], material: wood}           # desk
   - {type: box, centre: [1.5, 2.8, 0.45], size: [0.5, 0.5, 0.9], material: fabric}          # chair
   - {type: box, centre: [5.6, 4.0, 1.0], size: [0.7, 2.4, 2.0], material: wood}            # shelf
-  - {type: box, centre: [4.6, 7.5, 0.6], size: [1.6, 0.8, 1.2], yaw_deg: 15, material: fabric}  # sofa
+  - {type: box, centre: [4.6, 7.3, 0.6], size: [1.6, 0.8, 1.2], yaw_deg: 15, material: fabric}  # sofa
   - {type: cylinder, base: [3.0, 4.0, 0], radius: 0.2, height: 2.8, material: steel}      # column
   - {type: cylinder, base: [5.2, 1.0, 0], radius: 0.3, height: 0.9, material: stone}      # planter
   - {type: sphere, centre: [5.2, 1.0, 1.3], radius: 0.4, material: fabric}                 # plant

@@ -59,21 +59,22 @@ class HandheldWalk final : public Trajectory {
             ctrl_.push_back(w.back()), ctrl_.push_back(w.back());
         }
         loop_ = path.loop;
-        // Each segment lasts its arc length over the pace, so the mean speed is the pace.
-        double start = 0;
-        for (size_t i = 0; i + 3 < ctrl_.size(); ++i) {
-            double length = 0;
+        // Every segment lasts as long: a uniform B-spline in time is C2, so acceleration is
+        // continuous and an IMU sampled anywhere agrees with the path. (Segments of their own
+        // durations would make the velocity jump at the knots.) The mean speed is the pace.
+        double length = 0;
+        const size_t segments = ctrl_.size() - 3;
+        for (size_t i = 0; i < segments; ++i) {
             Eigen::Vector2d last = point(i, 0);
             for (int k = 1; k <= 64; ++k) {
                 const Eigen::Vector2d p = point(i, k / 64.0);
                 length += (p - last).norm();
                 last = p;
             }
-            starts_.push_back(start);
-            durations_.push_back(std::max(length, 1e-3) / speed);
-            start += durations_.back();
         }
-        total_ = start;
+        const double duration = std::max(length, 1e-3) / speed / static_cast<double>(segments);
+        for (size_t i = 0; i < segments; ++i) starts_.push_back(duration * i), durations_.push_back(duration);
+        total_ = duration * static_cast<double>(segments);
         std::mt19937_64 random(seed);
         std::uniform_real_distribution<double> phase(0, 2 * M_PI);
         for (auto& p : phases_) p = phase(random);

@@ -22,8 +22,12 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp drivers/livox_protocol_test.cpp
-            drivers/sim_devices_test.cpp
+            drivers/sim_devices_test.cpp drivers/sim_world_sensors_test.cpp
     LIBS livgm_drivers livgm_sim Eigen3::Eigen)
+
+livgm_unit_tests(livgm_sim_tests
+    SOURCES sim/scene_test.cpp sim/trajectory_test.cpp
+    LIBS livgm_sim)
 
 # Drivers against their simulated devices over real loopback sockets. Label "realtime": they
 # need the simulated Avia to generate its full 240 000 points/s, which sanitized builds cannot.

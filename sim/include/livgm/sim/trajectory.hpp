@@ -26,8 +26,9 @@ class Trajectory {
 std::unique_ptr<Trajectory> makeStill(const Eigen::Vector3d& position);
 std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& centre, double radius,
                                            double speedMps);
-// Stands still for 1 s, speeds up over 2 s, then walks at `speedMps` (0.5–1.5 is a person's
-// pace) along a uniform cubic B-spline whose control points are the walk's waypoints. The gait
+// Stands still for 1 s, speeds up over 2 s, then walks at a mean of `speedMps` (0.5–1.5 is a
+// person's pace) along a uniform cubic B-spline in time whose control points are the walk's
+// waypoints (so keep them about evenly spaced). The gait
 // (bob, sway, pitch, roll, a slow look around) takes its phases from `seed`.
 std::unique_ptr<Trajectory> makeHandheldWalk(const WalkPath& path, double speedMps, uint64_t seed);
 

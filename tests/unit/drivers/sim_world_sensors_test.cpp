@@ -1,0 +1,166 @@
+// The simulated sensors against the synthetic world they measure: LiDAR points on the true
+// surfaces, camera pixels on the texture the ground truth was sampled from, and an IMU whose
+// integration drifts only as much as its noise says it should.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "../../../drivers/sim/sim_camera.hpp"
+#include "../../../drivers/sim/sim_imu.hpp"
+#include "../../../drivers/sim/sim_lidar.hpp"
+#include "livgm/sim/world.hpp"
+
+namespace livgm::drivers::sim {
+namespace {
+
+std::shared_ptr<const World> walkIn(const std::string& scene, uint64_t seed = 3) {
+    core::WorldDescription d;
+    d.scene = scene;
+    d.trajectory = "handheld_walk";
+    d.seed = seed;
+    auto w = World::fromDescription(d, core::Stamp::fromSeconds(1'767'225'600));
+    EXPECT_TRUE(w.isOk()) << w.status().message();
+    return w.value();
+}
+
+template <typename Payload>
+std::vector<std::shared_ptr<const Payload>> produce(PeriodicDevice& device, core::Stamp first, int count) {
+    core::Bus bus;
+    auto queue = bus.subscribe("test", 100000);
+    EXPECT_TRUE(device.configure(bus).isOk());
+    for (int i = 0; i < count; ++i) EXPECT_TRUE(device.produceAt(first + device.period() * i).isOk());
+    std::vector<std::shared_ptr<const Payload>> out;
+    while (auto m = queue->pop(std::chrono::milliseconds(0))) {
+        if (auto* p = std::get_if<std::shared_ptr<const Payload>>(&m->payload)) out.push_back(*p);
+    }
+    return out;
+}
+
+Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {
+    const double angle = w.norm();
+    if (angle < 1e-12) return Eigen::Matrix3d::Identity();
+    return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+}  // namespace
+
+class LidarIn : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LidarIn, PointsLieOnTheTrueSurfacesWithinTheRangeNoise) {
+    const auto world = walkIn(GetParam());
+    core::LidarDescription d;
+    d.name = "avia";
+    d.rangeNoiseM = 0.02;
+    SimLidar lidar(d, world);
+    const auto scans = produce<core::PointCloud>(lidar, world->origin() + std::chrono::seconds(6), 2);
+    ASSERT_EQ(scans.size(), 2u);
+    std::vector<double> errors;
+    for (const auto& scan : scans) {
+        ASSERT_GT(scan->points.size(), GetParam() == "courtyard" ? 10000u : 23000u);  // the sky returns nothing
+        for (size_t i = 0; i < scan->points.size(); i += 7) {
+            const auto& p = scan->points[i];
+            const Eigen::Vector3d v(p.x, p.y, p.z);
+            const auto pose = world->poseAt(scan->header.stamp + core::Duration(p.offsetNs));
+            // The beam's true surface, glass passed through (a few echoes off noisy glass are
+            // the only points off it, and the median does not see them).
+            const auto truth = world->lidarReturn(pose.position, pose.orientation * v.normalized(), 200, 0.99);
+            ASSERT_TRUE(truth);
+            errors.push_back(std::abs(v.norm() - truth->range));
+        }
+    }
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    // The median of |N(0, σ)| is 0.67σ; at most σ.
+    EXPECT_LE(errors[errors.size() / 2], d.rangeNoiseM);
+    EXPECT_GT(errors[errors.size() / 2], 0.4 * d.rangeNoiseM);  // and the noise is really there
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, LidarIn, ::testing::Values("room", "corridor", "courtyard"));
+
+TEST(SimCameraInTheWorld, GroundTruthPointsProjectOntoTheirTexture) {
+    const auto world = walkIn("room");
+    core::CameraDescription d;
+    d.name = "camera";
+    d.width = 320, d.height = 256;
+    d.intrinsics = {200, 200, 160, 128};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.encoding = "rgb8";
+    SimCamera camera(d, world);
+    const core::Stamp t = world->origin() + std::chrono::seconds(8);
+    const auto frames = produce<core::Image>(camera, t, 1);
+    ASSERT_EQ(frames.size(), 1u);
+    const auto& image = *frames[0];
+    const auto pose = world->poseAt(t);
+    const Eigen::Matrix3d worldFromCamera = pose.orientation;  // zero extrinsic
+    int compared = 0, close = 0;
+    for (const auto& shape : world->scene().shapes) {
+        std::vector<::livgm::sim::SurfaceSample> samples;
+        shape->sample(0.05, samples);
+        const auto& material = world->scene().materials[shape->material()];
+        for (const auto& s : samples) {
+            const Eigen::Vector3d b = worldFromCamera.transpose() * (s.point - pose.position);
+            if (b.x() < 0.3) continue;
+            // Camera body (x forward, y left, z up) to pixels.
+            const double u = 200 * (-b.y() / b.x()) + 160, v = 200 * (-b.z() / b.x()) + 128;
+            if (u < 1 || v < 1 || u > 318 || v > 254) continue;
+            const Eigen::Vector3d dir = (s.point - pose.position).normalized();
+            const auto seen = world->raycast(pose.position, dir, 100);
+            if (!seen || std::abs(seen->range - (s.point - pose.position).norm()) > 0.01) continue;  // hidden
+            // The pixel whose centre is nearest: half a pixel away at most.
+            const int px = static_cast<int>(u), py = static_cast<int>(v);
+            const uint8_t* rgb = &image.data[static_cast<size_t>(py) * image.step + px * 3];
+            const Eigen::Vector3d expected = ::livgm::sim::shade(material, s.u, s.v, s.normal, dir);
+            const Eigen::Vector3d got(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+            ++compared;
+            close += (got - expected).cwiseAbs().maxCoeff() < 0.08;
+        }
+    }
+    ASSERT_GT(compared, 2000);
+    EXPECT_GT(close, compared * 9 / 10) << close << " of " << compared;
+}
+
+TEST(SimImuInTheWorld, IntegrationDriftsOnlyAsItsNoisePredicts) {
+    const auto world = walkIn("room", 5);
+    core::ImuDescription d;
+    d.name = "imu";
+    d.rateHz = 200;
+    d.extrinsic.translation = {0.05, -0.03, 0.02};  // a lever arm: its terms are in the signal
+    const core::Stamp start = world->origin() + std::chrono::seconds(4);
+    const auto integrate = [&](double gyroNoise, double accelNoise) {
+        d.gyroNoise = gyroNoise, d.accelNoise = accelNoise;
+        SimImu imu(d, world);
+        const auto samples = produce<core::Imu>(imu, start, 2001);  // 10 s
+        // The IMU point's true initial state.
+        const Eigen::Vector3d lever(d.extrinsic.translation[0], d.extrinsic.translation[1], d.extrinsic.translation[2]);
+        const auto pointAt = [&](core::Stamp t) {
+            const auto pose = world->poseAt(t);
+            return Eigen::Vector3d(pose.position + pose.orientation * lever);
+        };
+        Eigen::Matrix3d R = world->poseAt(start).orientation;
+        Eigen::Vector3d p = pointAt(start);
+        const double h = 1e-3;
+        Eigen::Vector3d v = (pointAt(start + std::chrono::microseconds(1000)) - pointAt(start - std::chrono::microseconds(1000))) / (2 * h);
+        const double dt = 0.005;
+        const Eigen::Vector3d g(0, 0, -9.80665);
+        const auto vec = [](const core::Vector3& x) { return Eigen::Vector3d(x.x, x.y, x.z); };
+        for (size_t k = 0; k + 1 < samples.size(); ++k) {
+            const Eigen::Vector3d w0 = vec(samples[k]->angularVelocity), w1 = vec(samples[k + 1]->angularVelocity);
+            const Eigen::Matrix3d Rnext = R * expSO3(0.5 * (w0 + w1) * dt);
+            const Eigen::Vector3d a0 = R * vec(samples[k]->linearAcceleration) + g;
+            const Eigen::Vector3d a1 = Rnext * vec(samples[k + 1]->linearAcceleration) + g;
+            p += v * dt + (a0 / 3 + a1 / 6) * dt * dt;
+            v += 0.5 * (a0 + a1) * dt;
+            R = Rnext;
+        }
+        return (p - pointAt(start + std::chrono::seconds(10))).norm();
+    };
+    // Without noise the IMU is the trajectory's own derivative: centimetres at most after 10 s.
+    EXPECT_LT(integrate(0, 0), 0.03);
+    // With the BMI088-like noise of hw/rigs/sim.yaml: σ from accelerometer white noise
+    // n_a·T^1.5/√3 and from gyro white noise g·n_g·T^2.5/√20, per axis.
+    const double na = 0.0016, ng = 0.00016, T = 10;
+    const double sigma = std::hypot(na * std::pow(T, 1.5) / std::sqrt(3.0), 9.80665 * ng * std::pow(T, 2.5) / std::sqrt(20.0));
+    EXPECT_LT(integrate(ng, na), 4 * std::sqrt(3.0) * sigma);
+}
+
+}  // namespace livgm::drivers::sim

@@ -1,0 +1,56 @@
+// The handheld walk: a person's pace and motion, smooth enough to differentiate, and ground
+// truth that agrees with itself (velocity and acceleration of the closed form).
+#include <gtest/gtest.h>
+
+#include "livgm/sim/world.hpp"
+
+namespace livgm::sim {
+
+class HandheldWalkIn : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HandheldWalkIn, WalksAtAPersonsPaceAfterOneSecondStill) {
+    core::WorldDescription d;
+    d.scene = GetParam();
+    d.trajectory = "handheld_walk";
+    d.seed = 11;
+    auto world = World::fromDescription(d, core::Stamp::fromSeconds(100));
+    ASSERT_TRUE(world.isOk()) << world.status().message();
+    const auto& w = *world.value();
+    const auto at = [&](double t) { return w.origin() + core::Duration(static_cast<int64_t>(t * 1e9)); };
+    EXPECT_LT((w.poseAt(at(0.9)).position - w.poseAt(at(0)).position).norm(), 1e-9);  // still at first
+    double maxAcceleration = 0, maxRate = 0;
+    for (double t = 4; t < 40; t += 0.05) {
+        const auto [v, a] = w.velocityAndAccelerationAt(at(t));
+        const double speed = v.head<2>().norm();
+        EXPECT_GE(speed, 0.4) << GetParam() << " at " << t;
+        EXPECT_LE(speed, 1.6) << GetParam() << " at " << t;
+        maxAcceleration = std::max(maxAcceleration, a.norm());
+        maxRate = std::max(maxRate, w.motionAt(at(t)).angularVelocity.norm());
+        // The walk stays inside the scene.
+        EXPECT_TRUE(w.scene().bounds().contains(w.poseAt(at(t)).position)) << t;
+    }
+    // A person's gait: accelerations of a few m/s², turn rates below ~2 rad/s.
+    EXPECT_GT(maxAcceleration, 0.5);
+    EXPECT_LT(maxAcceleration, 6.0);
+    EXPECT_GT(maxRate, 0.1);
+    EXPECT_LT(maxRate, 2.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HandheldWalkIn, ::testing::Values("room", "courtyard", "box_room"));
+
+TEST(HandheldWalk, TheSeedChangesTheGaitNotThePath) {
+    core::WorldDescription d;
+    d.scene = "room";
+    d.trajectory = "handheld_walk";
+    d.seed = 1;
+    auto a = World::fromDescription(d, core::Stamp());
+    d.seed = 2;
+    auto b = World::fromDescription(d, core::Stamp());
+    ASSERT_TRUE(a.isOk() && b.isOk());
+    const core::Stamp t = core::Stamp::fromSeconds(10);
+    const double apart = (a.value()->poseAt(t).position - b.value()->poseAt(t).position).norm();
+    EXPECT_GT(apart, 1e-4);
+    EXPECT_LT(apart, 0.1);
+}
+
+}  // namespace livgm::sim
