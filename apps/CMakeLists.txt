@@ -4,8 +4,10 @@ add_executable(livgm
     livgm/main.cpp
     livgm/log_info_command.cpp
     livgm/record_command.cpp
+    livgm/png_file.cpp
     livgm/sim_avia_command.cpp
+    livgm/sim_export_command.cpp
     livgm/sim_world_command.cpp
 )
 target_include_directories(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_sim CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_sim CLI11::CLI11 spdlog::spdlog Eigen3::Eigen ZLIB::ZLIB)

@@ -14,5 +14,6 @@ Command addRecordCommand(CLI::App& app);
 Command addLogInfoCommand(CLI::App& log);
 Command addSimAviaCommand(CLI::App& app);
 Command addSimWorldCommand(CLI::App& app);
+Command addSimExportCommand(CLI::App& app);
 
 }  // namespace livgm::apps

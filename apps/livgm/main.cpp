@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
     auto* world = sim->add_subcommand(
         "world", "Generate a session of a rig in the synthetic world, with ground truth");
     commands[world] = livgm::apps::addSimWorldCommand(*world);
+    auto* exportCommand = sim->add_subcommand(
+        "export", "Write a session in open formats: scans, IMU CSV, PNG images, poses");
+    commands[exportCommand] = livgm::apps::addSimExportCommand(*exportCommand);
 
     try {
         app.parse(argc, argv);

@@ -31,7 +31,8 @@ bool isIpv4(const std::string& text) {
 
 std::string readIpv4(ConfigMap& map, const std::string& key, const std::string& fallback) {
     const std::string ip = map.optionalString(key, fallback);
-    if (!ip.empty() && !isIpv4(ip)) map.fail(key, "'" + ip + "' is not an IPv4 address like 192.168.1.50");
+    if (!ip.empty() && !isIpv4(ip))
+        map.fail(key, "'" + ip + "' is not an IPv4 address like 192.168.1.50");
     return ip;
 }
 
@@ -39,19 +40,24 @@ LivoxSettings readLivox(ConfigMap& map) {
     LivoxSettings livox;
     livox.broadcastCode = map.optionalString("broadcast_code", "");
     if (!livox.broadcastCode.empty() && livox.broadcastCode.size() != 15) {
-        map.fail("broadcast_code", "a broadcast code has 15 characters (the serial number and one digit, "
-                                   "printed on the device)");
+        map.fail("broadcast_code",
+                 "a broadcast code has 15 characters (the serial number and one digit, "
+                 "printed on the device)");
     }
     livox.hostIp = readIpv4(map, "host_ip", "");
-    livox.discoveryPort = static_cast<uint16_t>(map.optionalInteger("discovery_port", 1, 65535, 55000));
-    livox.returnMode = map.optionalChoice("return_mode", {"single", "strongest", "dual", "triple"}, "single");
+    livox.discoveryPort =
+        static_cast<uint16_t>(map.optionalInteger("discovery_port", 1, 65535, 55000));
+    livox.returnMode =
+        map.optionalChoice("return_mode", {"single", "strongest", "dual", "triple"}, "single");
     livox.imu = map.optionalBool("imu", true);
     livox.imuFrameId = map.optionalString("imu_frame_id", livox.imuFrameId);
     if (auto sim = map.optionalMap("simulator")) {
         livox.simulator.enabled = true;
         livox.simulator.ip = readIpv4(*sim, "ip", livox.simulator.ip);
-        livox.simulator.initSeconds = sim->optionalNumber("init_seconds", 0, 60, livox.simulator.initSeconds);
-        livox.simulator.timeSync = sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
+        livox.simulator.initSeconds =
+            sim->optionalNumber("init_seconds", 0, 60, livox.simulator.initSeconds);
+        livox.simulator.timeSync =
+            sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
         sim->finish();
     }
     return livox;
@@ -87,6 +93,7 @@ LidarDescription readLidar(ConfigMap map) {
     lidar.rangeNoiseM = map.optionalNumber("range_noise_m", 0, 1, lidar.rangeNoiseM);
     lidar.maxRangeM = map.optionalNumber("max_range_m", 1, 1000, lidar.maxRangeM);
     lidar.extrinsic = readExtrinsic(map);
+    lidar.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
     map.finish();
     return lidar;
 }
@@ -103,6 +110,7 @@ ImuDescription readImu(ConfigMap map) {
     imu.gyroBiasWalk = map.optionalNumber("gyro_bias_walk", 0, 1, imu.gyroBiasWalk);
     imu.accelBiasWalk = map.optionalNumber("accel_bias_walk", 0, 10, imu.accelBiasWalk);
     imu.extrinsic = readExtrinsic(map);
+    imu.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
     map.finish();
     return imu;
 }
@@ -123,15 +131,21 @@ CameraDescription readCamera(ConfigMap map) {
     if (k[0] <= 0 || k[1] <= 0) map.fail("intrinsics", "fx and fy must be positive");
     camera.distortion = map.optionalNumbers("distortion", 5, -10, 10, {0, 0, 0, 0, 0});
     camera.exposureUs = map.optionalNumber("exposure_us", 1, 1e6, camera.exposureUs);
+    camera.shutter = map.optionalChoice("shutter", {"global", "rolling"}, camera.shutter);
+    camera.lineTimeUs =
+        map.optionalNumber("line_time_us", 0, 1000, camera.shutter == "rolling" ? 15 : 0);
     camera.extrinsic = readExtrinsic(map);
+    camera.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
     map.finish();
     return camera;
 }
 
 WorldDescription readWorld(ConfigMap map) {
     WorldDescription world;
-    world.scene = map.optionalString("scene", world.scene);  // checked against sim/scenes/ when the world is built
-    world.trajectory = map.optionalChoice("trajectory", {"circle_walk", "handheld_walk", "still"}, world.trajectory);
+    world.scene = map.optionalString(
+        "scene", world.scene);  // checked against sim/scenes/ when the world is built
+    world.trajectory = map.optionalChoice("trajectory", {"circle_walk", "handheld_walk", "still"},
+                                          world.trajectory);
     world.speedMps = map.optionalNumber("speed_mps", 0, 3, world.speedMps);
     world.seed = static_cast<uint64_t>(map.optionalInteger("seed", 0, INT64_MAX, 1));
     map.finish();

@@ -57,17 +57,36 @@ core::CameraInfo SimCamera::cameraInfo() const {
     return info;
 }
 
-void SimCamera::renderRows(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& from, core::Image& image,
-                           uint32_t firstRow, uint32_t rowStep) const {
+void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t firstRow,
+                           uint32_t rowStep) const {
+    const bool rolling = description_.shutter == "rolling";
     const uint32_t w = image.width;
     const bool bayer = image.encoding == "bayer_rggb8";
     const bool mono = image.encoding == "mono8";
     const uint32_t channels = (bayer || mono) ? 1 : 3;
-    const auto toByte = [](double v) { return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0)); };
+    const auto toByte = [](double v) {
+        return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
+    };
+    // Global shutter: every row at mid-exposure. Rolling: row v at its own readout time around
+    // the stamp (which is the middle row's), with the pose of that moment.
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d from;
+    const auto poseFor = [&](uint32_t row) {
+        const double rowOffset = rolling ? (static_cast<double>(row) - image.height / 2.0) *
+                                               description_.lineTimeUs * 1e3
+                                         : 0;
+        const RigPose pose = world_->poseAt(stamp - description_.timeOffset +
+                                            core::Duration(static_cast<int64_t>(rowOffset)));
+        rotation = pose.orientation * bodyFromCamera_.linear();
+        from = pose.position + pose.orientation * bodyFromCamera_.translation();
+    };
+    poseFor(image.height / 2);
     for (uint32_t v = firstRow; v < image.height; v += rowStep) {
+        if (rolling) poseFor(v);
         for (uint32_t u = 0; u < w; ++u) {
             const auto hit = world_->raycast(from, rotation * rays_[v * w + u], 1e3);
-            const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
+            const Eigen::Vector3d rgb =
+                hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
             uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * channels];
             if (bayer) {
                 // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
@@ -84,10 +103,8 @@ void SimCamera::renderRows(const Eigen::Matrix3d& rotation, const Eigen::Vector3
 
 void SimCamera::produce(core::Stamp stamp) {
     // The exposure is centred on the stamp; the pose at mid-exposure is rendered (no blur).
-    const RigPose pose = world_->poseAt(stamp);
-    const Eigen::Matrix3d rotation = pose.orientation * bodyFromCamera_.linear();
-    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromCamera_.translation();
-    const bool oneChannel = description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
+    const bool oneChannel =
+        description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
 
     auto image = std::make_shared<core::Image>();
     image->header.stamp = stamp;
@@ -101,9 +118,9 @@ void SimCamera::produce(core::Stamp stamp) {
     const uint32_t workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
     std::vector<std::thread> threads;
     for (uint32_t k = 1; k < workers; ++k) {
-        threads.emplace_back([&, k] { renderRows(rotation, from, *image, k, workers); });
+        threads.emplace_back([&, k] { renderRows(stamp, *image, k, workers); });
     }
-    renderRows(rotation, from, *image, 0, workers);
+    renderRows(stamp, *image, 0, workers);
     for (auto& t : threads) t.join();
     image->header.receiveTime = receiveTimeFor(stamp);
 

@@ -7,15 +7,14 @@
 #include <memory>
 #include <vector>
 
-#include "world_types.hpp"
 #include "livgm/drivers/periodic_device.hpp"
+#include "world_types.hpp"
 
 namespace livgm::drivers::sim {
 
 class SimCamera final : public PeriodicDevice {
   public:
-    SimCamera(const core::CameraDescription& description,
-              std::shared_ptr<const World> world);
+    SimCamera(const core::CameraDescription& description, std::shared_ptr<const World> world);
     std::map<std::string, uint64_t> counters() const override {
         return {{"frames", frames_.load()}};
     }
@@ -25,8 +24,8 @@ class SimCamera final : public PeriodicDevice {
   private:
     void produce(core::Stamp stamp) override;
     // Renders rows firstRow, firstRow + rowStep, ... of `image`.
-    void renderRows(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& from, core::Image& image,
-                    uint32_t firstRow, uint32_t rowStep) const;
+    void renderRows(core::Stamp stamp, core::Image& image, uint32_t firstRow,
+                    uint32_t rowStep) const;
 
     core::CameraDescription description_;
     std::shared_ptr<const World> world_;

@@ -14,7 +14,8 @@ SimImu::SimImu(const core::ImuDescription& description, std::shared_ptr<const Wo
 
 void SimImu::produce(core::Stamp stamp) {
     // Measured where the IMU sits: the lever arm adds its centripetal and tangential terms.
-    const BodyMotion motion = world_->motionAt(stamp, bodyFromImu_.translation());
+    const BodyMotion motion =
+        world_->motionAt(stamp - description_.timeOffset, bodyFromImu_.translation());
     const Eigen::Matrix3d imuFromBody = bodyFromImu_.linear().transpose();
     // Biases wander as random walks (BMI088-like): σ per step = density · √Δt.
     const double dtRoot = std::sqrt(1.0 / description_.rateHz);

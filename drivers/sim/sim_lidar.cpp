@@ -8,19 +8,22 @@ namespace livgm::drivers::sim {
 SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, description.scanPeriod, world->origin()),
       description_(description),
-      model_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM, world->seed() * 7919 + 1) {}
+      model_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
+             world->seed() * 7919 + 1) {}
 
 void SimLidar::produce(core::Stamp stamp) {
     auto cloud = std::make_shared<core::PointCloud>();
     cloud->header.stamp = stamp;
     cloud->header.frameId = description_.frameId;
     const double spacingNs = 1e9 / description_.pointsPerSecond;
-    const auto count =
-        static_cast<uint64_t>(std::llround(core::toSeconds(description_.scanPeriod) * description_.pointsPerSecond));
+    const auto count = static_cast<uint64_t>(
+        std::llround(core::toSeconds(description_.scanPeriod) * description_.pointsPerSecond));
     cloud->points.reserve(count);
     for (uint64_t i = 0; i < count; ++i, ++shot_) {
         const auto offset = static_cast<uint32_t>(std::llround(static_cast<double>(i) * spacingNs));
-        const auto shot = model_.measure(shot_, stamp + core::Duration(offset));
+        // The device clock runs timeOffset ahead: what it stamps t happened at t − offset.
+        const auto shot =
+            model_.measure(shot_, stamp + core::Duration(offset) - description_.timeOffset);
         if (!shot) continue;  // no return: the Avia reports nothing either
         core::LidarPoint point;
         point.x = static_cast<float>(shot->point.x());

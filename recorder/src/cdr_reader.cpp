@@ -17,6 +17,12 @@ bool CdrReader::take(size_t n) {
     return true;
 }
 
+std::span<const uint8_t> CdrReader::byteSequence() {
+    const auto n = get<uint32_t>();
+    if (!take(n)) return {};
+    return data_.subspan(pos_ - n, n);
+}
+
 std::string CdrReader::string() {
     const auto length = get<uint32_t>();
     if (length == 0 || !take(length)) {

@@ -10,7 +10,7 @@
 namespace livgm::recorder {
 
 class CdrReader {
-public:
+  public:
     // Checks the 4-byte encapsulation header: only CDR little-endian is accepted.
     explicit CdrReader(std::span<const uint8_t> data);
 
@@ -24,9 +24,15 @@ public:
         return value;
     }
     std::string string();
+    // A u32 count, then that many raw bytes (uint8[]); empty and !ok() past the end.
+    std::span<const uint8_t> byteSequence();
+    template <typename T>
+    void fixedArray(T* out, size_t n) {
+        for (size_t i = 0; i < n; ++i) out[i] = get<T>();
+    }
     bool ok() const { return ok_; }
 
-private:
+  private:
     void align(size_t n);
     bool take(size_t n);
     std::span<const uint8_t> data_;

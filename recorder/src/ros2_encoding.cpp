@@ -125,12 +125,14 @@ std::vector<uint8_t> encodeCdr(const core::LidarStatus& s) {
     w.put<uint8_t>(s.initProgress);
     w.put<uint32_t>(s.statusWord);
     for (uint8_t v : {s.temperature, s.voltage, s.motor, s.dirty}) w.put<uint8_t>(v);
-    for (bool v : {s.firmwareError, s.ppsOk, s.ptpOk, s.fanWarning, s.selfHeating, s.endOfLife}) w.put<uint8_t>(v);
+    for (bool v : {s.firmwareError, s.ppsOk, s.ptpOk, s.fanWarning, s.selfHeating, s.endOfLife})
+        w.put<uint8_t>(v);
     w.put<uint8_t>(s.timeSyncSource);
     w.put<uint8_t>(s.systemStatus);
     w.put<uint8_t>(s.timestampType);
     w.put<int64_t>(s.lastDeviceTimeNs);
-    for (uint64_t v : {s.packets, s.points, s.lostPackets, s.strangerDatagrams, s.malformedDatagrams, s.reconnects}) {
+    for (uint64_t v : {s.packets, s.points, s.lostPackets, s.strangerDatagrams,
+                       s.malformedDatagrams, s.reconnects}) {
         w.put<uint64_t>(v);
     }
     return w.take();
@@ -145,27 +147,102 @@ std::vector<uint8_t> encodeCdr(const core::ScanInfo& info) {
     return w.take();
 }
 
+namespace {
+
+core::Header readHeader(CdrReader& r) {
+    core::Header h;
+    const int32_t sec = r.get<int32_t>();
+    const uint32_t nanosec = r.get<uint32_t>();
+    h.stamp = core::Stamp::fromNanoseconds(int64_t{sec} * 1'000'000'000 + nanosec);
+    h.frameId = r.string();
+    return h;
+}
+
+core::Vector3 readVector3(CdrReader& r) {
+    core::Vector3 v;
+    v.x = r.get<double>(), v.y = r.get<double>(), v.z = r.get<double>();
+    return v;
+}
+
+}  // namespace
+
+std::optional<core::PointCloud> decodePointCloud(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::PointCloud cloud;
+    cloud.header = readHeader(r);
+    const uint32_t height = r.get<uint32_t>(), width = r.get<uint32_t>();
+    const uint32_t fields = r.get<uint32_t>();
+    for (uint32_t i = 0; i < fields && r.ok(); ++i) {
+        r.string(), r.get<uint32_t>(), r.get<uint8_t>(), r.get<uint32_t>();
+    }
+    r.get<uint8_t>();
+    const uint32_t step = r.get<uint32_t>();
+    r.get<uint32_t>();
+    const auto data = r.byteSequence();
+    if (!r.ok() || step != kPointStep || data.size() != static_cast<size_t>(height) * width * step)
+        return std::nullopt;
+    cloud.points.resize(static_cast<size_t>(height) * width);
+    const uint8_t* in = data.data();
+    for (auto& p : cloud.points) {
+        std::memcpy(&p.x, in, 4), std::memcpy(&p.y, in + 4, 4), std::memcpy(&p.z, in + 8, 4);
+        std::memcpy(&p.intensity, in + 12, 4);
+        p.tag = in[16], p.line = in[17];
+        std::memcpy(&p.offsetNs, in + 18, 4);
+        in += kPointStep;
+    }
+    return cloud;
+}
+
+std::optional<core::Imu> decodeImu(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::Imu imu;
+    imu.header = readHeader(r);
+    double skip[13];
+    r.fixedArray(skip, 4 + 9);  // orientation and its covariance: not used
+    imu.angularVelocity = readVector3(r);
+    r.fixedArray(imu.angularVelocityCovariance.data(), 9);
+    imu.linearAcceleration = readVector3(r);
+    r.fixedArray(imu.linearAccelerationCovariance.data(), 9);
+    if (!r.ok()) return std::nullopt;
+    return imu;
+}
+
+std::optional<core::Image> decodeImage(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::Image image;
+    image.header = readHeader(r);
+    image.height = r.get<uint32_t>();
+    image.width = r.get<uint32_t>();
+    image.encoding = r.string();
+    r.get<uint8_t>();
+    image.step = r.get<uint32_t>();
+    const auto data = r.byteSequence();
+    if (!r.ok() || data.size() != static_cast<size_t>(image.step) * image.height)
+        return std::nullopt;
+    image.data.assign(data.begin(), data.end());
+    return image;
+}
+
 std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr) {
     CdrReader r(cdr);
     core::LidarStatus s;
-    const int32_t sec = r.get<int32_t>();
-    const uint32_t nanosec = r.get<uint32_t>();
-    s.header.stamp = core::Stamp::fromNanoseconds(int64_t{sec} * 1'000'000'000 + nanosec);
-    s.header.frameId = r.string();
+    s.header = readHeader(r);
     s.device = r.string();
     s.connected = r.get<uint8_t>();
     s.workState = r.get<uint8_t>();
     s.initProgress = r.get<uint8_t>();
     s.statusWord = r.get<uint32_t>();
     for (uint8_t* v : {&s.temperature, &s.voltage, &s.motor, &s.dirty}) *v = r.get<uint8_t>();
-    for (bool* v : {&s.firmwareError, &s.ppsOk, &s.ptpOk, &s.fanWarning, &s.selfHeating, &s.endOfLife}) {
+    for (bool* v :
+         {&s.firmwareError, &s.ppsOk, &s.ptpOk, &s.fanWarning, &s.selfHeating, &s.endOfLife}) {
         *v = r.get<uint8_t>();
     }
     s.timeSyncSource = r.get<uint8_t>();
     s.systemStatus = r.get<uint8_t>();
     s.timestampType = r.get<uint8_t>();
     s.lastDeviceTimeNs = r.get<int64_t>();
-    for (uint64_t* v : {&s.packets, &s.points, &s.lostPackets, &s.strangerDatagrams, &s.malformedDatagrams, &s.reconnects}) {
+    for (uint64_t* v : {&s.packets, &s.points, &s.lostPackets, &s.strangerDatagrams,
+                        &s.malformedDatagrams, &s.reconnects}) {
         *v = r.get<uint64_t>();
     }
     if (!r.ok()) return std::nullopt;

@@ -30,6 +30,18 @@ check "structure.ply has >= 1 point per cm² ($points)" test "$points" -ge 18000
 if command -v node >/dev/null; then
     check "the log reads in the third-party readers" node "$src/tests/interop/check_mcap.mjs" "$a/log_000.mcap" >/dev/null
 fi
+# The session in open formats.
+"$livgm" sim export "$a" --out "$work/export" 2>"$work/export.err"
+check "export exits 0" test $? -eq 0
+check "one .bin per scan" test "$(ls "$work/export/lidar" | wc -l)" -eq 20
+check "scan files hold 5 floats per point" bash -c "(( \$(stat -c %s '$work/export/lidar/$(ls "$work/export/lidar" | head -1)') % 20 == 0 ))"
+check "imu.csv has a line per sample and a header" test "$(wc -l <"$work/export/imu.csv")" -eq 401
+check "a PNG per image" test "$(ls "$work/export/camera" | grep -c '\.png$')" -eq 20
+check "PNG files are PNG" bash -c "head -c 8 '$work/export/camera/$(ls "$work/export/camera" | grep png | head -1)' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+check "a camera pose per image" test "$(grep -vc '^#' "$work/export/camera/poses.tum")" -eq 20
+check "the export explains itself" grep -q "float32" "$work/export/README.md"
+out=$("$livgm" sim export "$work/nowhere" --out "$work/x" 2>&1); rc=$?
+check "export of a missing session is exit 2" bash -c "[[ $rc -eq 2 ]] && grep -q 'pass a session folder' <<<'$out'"
 out=$("$livgm" sim world --scene atlantis --rig "$src/hw/rigs/sim.yaml" --out "$work/x" 2>&1); rc=$?
 check "an unknown scene is exit 2 and lists the scenes" bash -c "[[ $rc -eq 2 ]] && grep -q 'the scenes are: box_room, corridor, courtyard, room' <<<'$out'"
 out=$("$livgm" sim world --scene room --rig "$src/hw/rigs/avia.yaml" --out "$work/x" 2>&1); rc=$?

@@ -24,15 +24,15 @@ struct Extrinsic {
 // real UDP on loopback exactly as it would to the device.
 struct SimulatedAvia {
     bool enabled = false;
-    std::string ip = "127.0.0.2";  // the device address it binds (<ip>:65000)
-    double initSeconds = 2;        // how long it reports "initialising" before "normal"
+    std::string ip = "127.0.0.2";   // the device address it binds (<ip>:65000)
+    double initSeconds = 2;         // how long it reports "initialising" before "normal"
     std::string timeSync = "none";  // the timestamps it sends: none | ptp | gps | pps
 };
 
 // Settings of the livox driver (Livox SDK 1 over UDP).
 struct LivoxSettings {
-    std::string broadcastCode;   // empty: connect to the first device heard
-    std::string hostIp;          // empty: the local address in the device's subnet
+    std::string broadcastCode;  // empty: connect to the first device heard
+    std::string hostIp;         // empty: the local address in the device's subnet
     uint16_t discoveryPort = 55000;
     std::string returnMode = "single";  // single (first) | strongest | dual | triple
     bool imu = true;                    // push the built-in IMU at 200 Hz on <prefix>/imu
@@ -50,6 +50,9 @@ struct LidarDescription {
     double rangeNoiseM = 0.02;
     double maxRangeM = 190;
     Extrinsic extrinsic;
+    // Simulated devices: the device clock runs this far ahead of the rig clock, so its stamps
+    // are late by it (sync and mapping are tested against it).
+    Duration timeOffset{0};
     LivoxSettings livox;  // driver "livox" only
 };
 
@@ -59,11 +62,12 @@ struct ImuDescription {
     std::string topic = "/livox/imu";
     std::string frameId = "livox_imu";
     double rateHz = 200;
-    double gyroNoise = 0;   // rad/s/√Hz, white noise density
-    double accelNoise = 0;  // m/s²/√Hz
+    double gyroNoise = 0;      // rad/s/√Hz, white noise density
+    double accelNoise = 0;     // m/s²/√Hz
     double gyroBiasWalk = 0;   // rad/s²/√Hz, bias random walk
     double accelBiasWalk = 0;  // m/s³/√Hz
     Extrinsic extrinsic;
+    Duration timeOffset{0};  // as for LidarDescription
 };
 
 struct CameraDescription {
@@ -78,12 +82,15 @@ struct CameraDescription {
     std::array<double, 4> intrinsics{};  // fx fy cx cy, pixels
     std::vector<double> distortion;      // plumb_bob: k1 k2 p1 p2 k3
     double exposureUs = 5000;
+    std::string shutter = "global";  // global | rolling
+    double lineTimeUs = 0;           // rolling shutter: readout time of one row
     Extrinsic extrinsic;
+    Duration timeOffset{0};  // as for LidarDescription
 };
 
 // The analytic world of simulated rigs: a scene and the path the rig walks through it.
 struct WorldDescription {
-    std::string scene = "box_room";         // a file sim/scenes/<scene>.yaml
+    std::string scene = "box_room";          // a file sim/scenes/<scene>.yaml
     std::string trajectory = "circle_walk";  // circle_walk | handheld_walk | still
     double speedMps = 1.0;
     uint64_t seed = 1;

@@ -32,6 +32,12 @@ std::vector<uint8_t> encodeCdr(const core::Payload& payload);
 // Our own status messages are read back by `livgm log info`; empty for a malformed payload.
 std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr);
 
+// Readers for the messages this stack writes, for export and replay. A PointCloud2 must carry
+// our point layout (kPointStep, DESIGN.md §5); anything else is refused.
+std::optional<core::PointCloud> decodePointCloud(std::span<const uint8_t> cdr);
+std::optional<core::Imu> decodeImu(std::span<const uint8_t> cdr);
+std::optional<core::Image> decodeImage(std::span<const uint8_t> cdr);
+
 // The QoS that rosbag2 stores with each channel (offered_qos_profiles): sensor data,
 // best effort, volatile.
 const std::string& ros2SensorQosYaml();
