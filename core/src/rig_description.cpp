@@ -85,6 +85,22 @@ LidarDescription readLidar(ConfigMap map) {
     lidar.name = map.requiredString("name");
     lidar.driver = map.requiredChoice("driver", kLidarDrivers);
     if (lidar.driver == "livox") lidar.livox = readLivox(map);
+    if (lidar.driver == "sim") {
+        lidar.model = map.optionalChoice("model", {"avia", "os1_128"}, lidar.model);
+        if (lidar.model == "os1_128") {
+            if (map.has("points_per_second")) {
+                map.fail("points_per_second",
+                         "the os1_128 model's rate follows from its 128 beams x 1024 columns "
+                         "per scan; set scan_period_ms instead");
+            }
+            // The spinning model's own rate: 128 beams x 1024 columns per turn, a turn per scan.
+            lidar.pointsPerSecond =
+                128.0 * 1024 /
+                core::toSeconds(millisecondsKey(map, "scan_period_ms", 10, 1000, 100));
+            lidar.maxRangeM = 120;
+            lidar.rangeNoiseM = 0.015;
+        }
+    }
     lidar.topicPrefix = map.optionalString("topic_prefix", lidar.topicPrefix);
     lidar.frameId = map.optionalString("frame_id", lidar.frameId);
     lidar.pointsPerSecond =

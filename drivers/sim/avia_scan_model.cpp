@@ -26,21 +26,55 @@ Eigen::Vector3d AviaScanModel::direction(uint64_t n, int& laser) {
     const double r = std::cos(kPetals * phi);
     const double azimuth = kHalfWidth * r * std::cos(phi);
     const double elevation = kHalfHeight * r * std::sin(phi);
-    return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                           std::sin(elevation));
+    return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
+                           std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+}
+
+std::optional<Shot> measureBeam(const World& world, const Eigen::Isometry3d& bodyFromSensor,
+                                const Eigen::Vector3d& dirSensor, core::Stamp t, double maxRangeM,
+                                double rangeNoiseM, GaussianNoise& noise) {
+    // Each shot sees the world from where the rig is at that shot's own time.
+    const RigPose pose = world.poseAt(t);
+    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor.translation();
+    const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor.linear() * dirSensor;
+    // The beam goes through transparent glass and comes back oddly from noisy glass.
+    const auto hit = world.lidarReturn(from, dirWorld, maxRangeM, noise.uniform());
+    if (!hit) return std::nullopt;
+    return Shot{dirSensor * (hit->range + noise(rangeNoiseM)), hit->reflectivity, 0};
 }
 
 std::optional<Shot> AviaScanModel::measure(uint64_t n, core::Stamp t) {
-    // Each shot sees the world from where the rig is at that shot's own time.
-    const RigPose pose = world_->poseAt(t);
     int laser = 0;
-    const Eigen::Vector3d dirSensor = direction(n, laser);
-    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor_.translation();
-    const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor_.linear() * dirSensor;
-    // The beam goes through transparent glass and comes back oddly from noisy glass.
-    const auto hit = world_->lidarReturn(from, dirWorld, maxRangeM_, noise_.uniform());
-    if (!hit) return std::nullopt;
-    return Shot{dirSensor * (hit->range + noise_(rangeNoiseM_)), hit->reflectivity, laser};
+    const Eigen::Vector3d dir = direction(n, laser);
+    auto shot = measureBeam(*world_, bodyFromSensor_, dir, t, maxRangeM_, rangeNoiseM_, noise_);
+    if (shot) shot->laser = laser;
+    return shot;
+}
+
+SpinningScanModel::SpinningScanModel(std::shared_ptr<const World> world,
+                                     const core::Extrinsic& extrinsic, double maxRangeM,
+                                     double rangeNoiseM, uint64_t seed)
+    : world_(std::move(world)),
+      bodyFromSensor_(toIsometry(extrinsic)),
+      maxRangeM_(maxRangeM),
+      rangeNoiseM_(rangeNoiseM),
+      noise_(seed) {}
+
+Eigen::Vector3d SpinningScanModel::direction(uint64_t n, int& beam) {
+    beam = static_cast<int>(n % kBeams);
+    const auto column = static_cast<double>((n / kBeams) % kColumns);
+    const double azimuth = 2 * M_PI * column / kColumns;
+    const double elevation = (22.5 - 45.0 * beam / (kBeams - 1)) * M_PI / 180;
+    return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+            std::sin(elevation)};
+}
+
+std::optional<Shot> SpinningScanModel::measure(uint64_t n, core::Stamp t) {
+    int beam = 0;
+    const Eigen::Vector3d dir = direction(n, beam);
+    auto shot = measureBeam(*world_, bodyFromSensor_, dir, t, maxRangeM_, rangeNoiseM_, noise_);
+    if (shot) shot->laser = beam;
+    return shot;
 }
 
 }  // namespace livgm::drivers::sim

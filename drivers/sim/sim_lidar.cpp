@@ -8,8 +8,10 @@ namespace livgm::drivers::sim {
 SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, description.scanPeriod, world->origin()),
       description_(description),
-      model_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
-             world->seed() * 7919 + 1) {}
+      avia_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
+            world->seed() * 7919 + 1),
+      spinning_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
+                world->seed() * 7919 + 1) {}
 
 void SimLidar::produce(core::Stamp stamp) {
     auto cloud = std::make_shared<core::PointCloud>();
@@ -20,10 +22,16 @@ void SimLidar::produce(core::Stamp stamp) {
         std::llround(core::toSeconds(description_.scanPeriod) * description_.pointsPerSecond));
     cloud->points.reserve(count);
     for (uint64_t i = 0; i < count; ++i, ++shot_) {
-        const auto offset = static_cast<uint32_t>(std::llround(static_cast<double>(i) * spacingNs));
+        // The Avia fires one shot at a time; a spinning LiDAR fires a column of beams together.
+        const uint64_t slot = description_.model == "os1_128"
+                                  ? i / SpinningScanModel::kBeams * SpinningScanModel::kBeams
+                                  : i;
+        const auto offset =
+            static_cast<uint32_t>(std::llround(static_cast<double>(slot) * spacingNs));
         // The device clock runs timeOffset ahead: what it stamps t happened at t − offset.
+        const core::Stamp t = stamp + core::Duration(offset) - description_.timeOffset;
         const auto shot =
-            model_.measure(shot_, stamp + core::Duration(offset) - description_.timeOffset);
+            description_.model == "os1_128" ? spinning_.measure(shot_, t) : avia_.measure(shot_, t);
         if (!shot) continue;  // no return: the Avia reports nothing either
         core::LidarPoint point;
         point.x = static_cast<float>(shot->point.x());

@@ -12,21 +12,21 @@
 namespace livgm::drivers::sim {
 
 class SimLidar final : public PeriodicDevice {
-public:
+  public:
     SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world);
 
     std::map<std::string, uint64_t> counters() const override;
 
-private:
+  private:
     void produce(core::Stamp stamp) override;
 
-public:
+  public:
     core::Duration completionDelay() const override { return description_.scanPeriod; }
 
-private:
-
+  private:
     core::LidarDescription description_;
-    AviaScanModel model_;
+    AviaScanModel avia_;
+    SpinningScanModel spinning_;
     uint64_t shot_ = 0;
     mutable std::mutex countersMutex_;
     uint64_t scans_ = 0, points_ = 0;

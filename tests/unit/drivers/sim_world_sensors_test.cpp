@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "../../../drivers/sim/sim_camera.hpp"
 #include "../../../drivers/sim/sim_imu.hpp"
@@ -25,11 +26,13 @@ std::shared_ptr<const World> walkIn(const std::string& scene, uint64_t seed = 3)
 }
 
 template <typename Payload>
-std::vector<std::shared_ptr<const Payload>> produce(PeriodicDevice& device, core::Stamp first, int count) {
+std::vector<std::shared_ptr<const Payload>> produce(PeriodicDevice& device, core::Stamp first,
+                                                    int count) {
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
     EXPECT_TRUE(device.configure(bus).isOk());
-    for (int i = 0; i < count; ++i) EXPECT_TRUE(device.produceAt(first + device.period() * i).isOk());
+    for (int i = 0; i < count; ++i)
+        EXPECT_TRUE(device.produceAt(first + device.period() * i).isOk());
     std::vector<std::shared_ptr<const Payload>> out;
     while (auto m = queue->pop(std::chrono::milliseconds(0))) {
         if (auto* p = std::get_if<std::shared_ptr<const Payload>>(&m->payload)) out.push_back(*p);
@@ -53,18 +56,21 @@ TEST_P(LidarIn, PointsLieOnTheTrueSurfacesWithinTheRangeNoise) {
     d.name = "avia";
     d.rangeNoiseM = 0.02;
     SimLidar lidar(d, world);
-    const auto scans = produce<core::PointCloud>(lidar, world->origin() + std::chrono::seconds(6), 2);
+    const auto scans =
+        produce<core::PointCloud>(lidar, world->origin() + std::chrono::seconds(6), 2);
     ASSERT_EQ(scans.size(), 2u);
     std::vector<double> errors;
     for (const auto& scan : scans) {
-        ASSERT_GT(scan->points.size(), GetParam() == "courtyard" ? 10000u : 23000u);  // the sky returns nothing
+        ASSERT_GT(scan->points.size(),
+                  GetParam() == "courtyard" ? 10000u : 23000u);  // the sky returns nothing
         for (size_t i = 0; i < scan->points.size(); i += 7) {
             const auto& p = scan->points[i];
             const Eigen::Vector3d v(p.x, p.y, p.z);
             const auto pose = world->poseAt(scan->header.stamp + core::Duration(p.offsetNs));
             // The beam's true surface, glass passed through (a few echoes off noisy glass are
             // the only points off it, and the median does not see them).
-            const auto truth = world->lidarReturn(pose.position, pose.orientation * v.normalized(), 200, 0.99);
+            const auto truth =
+                world->lidarReturn(pose.position, pose.orientation * v.normalized(), 200, 0.99);
             ASSERT_TRUE(truth);
             errors.push_back(std::abs(v.norm() - truth->range));
         }
@@ -76,6 +82,82 @@ TEST_P(LidarIn, PointsLieOnTheTrueSurfacesWithinTheRangeNoise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, LidarIn, ::testing::Values("room", "corridor", "courtyard"));
+
+TEST(SpinningLidar, TurnsOncePerScanWithColumnsOf128Beams) {
+    const auto world = walkIn("courtyard");
+    core::LidarDescription d;
+    d.name = "os1";
+    d.model = "os1_128";
+    d.pointsPerSecond = 128.0 * 1024 * 10;
+    d.maxRangeM = 120;
+    d.rangeNoiseM = 0.015;
+    SimLidar lidar(d, world);
+    const auto scans =
+        produce<core::PointCloud>(lidar, world->origin() + std::chrono::seconds(6), 1);
+    ASSERT_EQ(scans.size(), 1u);
+    const auto& points = scans[0]->points;
+    // Half the beams look at the open sky of the courtyard; the other half all return.
+    EXPECT_GT(points.size(), 128u * 1024 / 3);
+    EXPECT_LT(points.size(), 128u * 1024);
+    std::set<int> beams;
+    double minAzimuth = 10, maxAzimuth = -10;
+    for (const auto& p : points) {
+        beams.insert(p.line);
+        const double azimuth = std::atan2(p.y, p.x);
+        minAzimuth = std::min(minAzimuth, azimuth), maxAzimuth = std::max(maxAzimuth, azimuth);
+        const double elevation = std::atan2(p.z, std::hypot(p.x, p.y)) * 180 / M_PI;
+        EXPECT_LE(std::abs(elevation), 22.6);
+    }
+    EXPECT_GE(beams.size(), 60u);
+    EXPECT_LT(minAzimuth, -3.0);  // all the way round
+    EXPECT_GT(maxAzimuth, 3.0);
+    // The beams of one column share their time; columns are 100 ms / 1024 apart.
+    EXPECT_EQ(points.front().offsetNs, 0u);
+    EXPECT_NEAR(points.back().offsetNs, 100e6 * 1023 / 1024, 1e5);
+}
+
+TEST(SensorClocks, ADeviceClockOffsetDelaysWhatItStamps) {
+    const auto world = walkIn("room");
+    core::ImuDescription d;
+    d.name = "imu";
+    SimImu onTime(d, world);
+    d.timeOffset = std::chrono::milliseconds(20);
+    SimImu late(d, world);
+    const core::Stamp t = world->origin() + std::chrono::seconds(5);
+    const auto a = produce<core::Imu>(onTime, t - std::chrono::milliseconds(20), 1);
+    const auto b = produce<core::Imu>(late, t, 1);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(b[0]->header.stamp, t);
+    EXPECT_NEAR(a[0]->linearAcceleration.x, b[0]->linearAcceleration.x, 1e-9);
+    EXPECT_NEAR(a[0]->angularVelocity.z, b[0]->angularVelocity.z, 1e-9);
+}
+
+TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
+    const auto world = walkIn("room");
+    core::CameraDescription d;
+    d.name = "camera";
+    d.width = 160, d.height = 128;
+    d.intrinsics = {100, 100, 80, 64};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.encoding = "mono8";
+    SimCamera global(d, world);
+    d.shutter = "rolling";
+    d.lineTimeUs = 200;  // 26 ms top to bottom: a visible skew while walking
+    SimCamera rolling(d, world);
+    const core::Stamp t = world->origin() + std::chrono::seconds(7);
+    const auto g = produce<core::Image>(global, t, 1)[0];
+    const auto r = produce<core::Image>(rolling, t, 1)[0];
+    const auto rowDiff = [&](uint32_t row) {
+        int diff = 0;
+        for (uint32_t u = 0; u < d.width; ++u)
+            diff += std::abs(g->data[row * d.width + u] - r->data[row * d.width + u]);
+        return diff;
+    };
+    EXPECT_EQ(rowDiff(64), 0);   // the middle row is read at the stamp
+    EXPECT_GT(rowDiff(2), 500);  // the first and last rows are read 13 ms away from it
+    EXPECT_GT(rowDiff(125), 500);
+}
 
 TEST(SimCameraInTheWorld, GroundTruthPointsProjectOntoTheirTexture) {
     const auto world = walkIn("room");
@@ -105,7 +187,8 @@ TEST(SimCameraInTheWorld, GroundTruthPointsProjectOntoTheirTexture) {
             if (u < 1 || v < 1 || u > 318 || v > 254) continue;
             const Eigen::Vector3d dir = (s.point - pose.position).normalized();
             const auto seen = world->raycast(pose.position, dir, 100);
-            if (!seen || std::abs(seen->range - (s.point - pose.position).norm()) > 0.01) continue;  // hidden
+            if (!seen || std::abs(seen->range - (s.point - pose.position).norm()) > 0.01)
+                continue;  // hidden
             // The pixel whose centre is nearest: half a pixel away at most.
             const int px = static_cast<int>(u), py = static_cast<int>(v);
             const uint8_t* rgb = &image.data[static_cast<size_t>(py) * image.step + px * 3];
@@ -131,7 +214,8 @@ TEST(SimImuInTheWorld, IntegrationDriftsOnlyAsItsNoisePredicts) {
         SimImu imu(d, world);
         const auto samples = produce<core::Imu>(imu, start, 2001);  // 10 s
         // The IMU point's true initial state.
-        const Eigen::Vector3d lever(d.extrinsic.translation[0], d.extrinsic.translation[1], d.extrinsic.translation[2]);
+        const Eigen::Vector3d lever(d.extrinsic.translation[0], d.extrinsic.translation[1],
+                                    d.extrinsic.translation[2]);
         const auto pointAt = [&](core::Stamp t) {
             const auto pose = world->poseAt(t);
             return Eigen::Vector3d(pose.position + pose.orientation * lever);
@@ -139,12 +223,15 @@ TEST(SimImuInTheWorld, IntegrationDriftsOnlyAsItsNoisePredicts) {
         Eigen::Matrix3d R = world->poseAt(start).orientation;
         Eigen::Vector3d p = pointAt(start);
         const double h = 1e-3;
-        Eigen::Vector3d v = (pointAt(start + std::chrono::microseconds(1000)) - pointAt(start - std::chrono::microseconds(1000))) / (2 * h);
+        Eigen::Vector3d v = (pointAt(start + std::chrono::microseconds(1000)) -
+                             pointAt(start - std::chrono::microseconds(1000))) /
+                            (2 * h);
         const double dt = 0.005;
         const Eigen::Vector3d g(0, 0, -9.80665);
         const auto vec = [](const core::Vector3& x) { return Eigen::Vector3d(x.x, x.y, x.z); };
         for (size_t k = 0; k + 1 < samples.size(); ++k) {
-            const Eigen::Vector3d w0 = vec(samples[k]->angularVelocity), w1 = vec(samples[k + 1]->angularVelocity);
+            const Eigen::Vector3d w0 = vec(samples[k]->angularVelocity),
+                                  w1 = vec(samples[k + 1]->angularVelocity);
             const Eigen::Matrix3d Rnext = R * expSO3(0.5 * (w0 + w1) * dt);
             const Eigen::Vector3d a0 = R * vec(samples[k]->linearAcceleration) + g;
             const Eigen::Vector3d a1 = Rnext * vec(samples[k + 1]->linearAcceleration) + g;
@@ -159,7 +246,8 @@ TEST(SimImuInTheWorld, IntegrationDriftsOnlyAsItsNoisePredicts) {
     // With the BMI088-like noise of hw/rigs/sim.yaml: σ from accelerometer white noise
     // n_a·T^1.5/√3 and from gyro white noise g·n_g·T^2.5/√20, per axis.
     const double na = 0.0016, ng = 0.00016, T = 10;
-    const double sigma = std::hypot(na * std::pow(T, 1.5) / std::sqrt(3.0), 9.80665 * ng * std::pow(T, 2.5) / std::sqrt(20.0));
+    const double sigma = std::hypot(na * std::pow(T, 1.5) / std::sqrt(3.0),
+                                    9.80665 * ng * std::pow(T, 2.5) / std::sqrt(20.0));
     EXPECT_LT(integrate(ng, na), 4 * std::sqrt(3.0) * sigma);
 }
 

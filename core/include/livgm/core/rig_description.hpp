@@ -42,7 +42,9 @@ struct LivoxSettings {
 
 struct LidarDescription {
     std::string name;
-    std::string driver;  // "sim" (analytic, in-process) or "livox"
+    std::string driver;  // "sim" (in-process, from the synthetic world) or "livox"
+    std::string model =
+        "avia";  // driver sim: avia (rosette, 6 lasers) | os1_128 (spinning, 128 beams)
     std::string topicPrefix = "/livox";
     std::string frameId = "livox_frame";
     double pointsPerSecond = 240000;
