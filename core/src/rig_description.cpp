@@ -141,11 +141,12 @@ CameraDescription readCamera(ConfigMap map) {
     camera.height = static_cast<uint32_t>(map.requiredInteger("height", 16, 8192));
     camera.rateHz = map.optionalNumber("rate_hz", 0.1, 500, camera.rateHz);
     camera.encoding =
-        map.optionalChoice("encoding", {"bayer_rggb8", "mono8", "rgb8"}, camera.encoding);
+        map.optionalChoice("encoding", {"bayer_rggb8", "mono8", "rgb8", "16UC1"}, camera.encoding);
     const auto k = map.requiredNumbers("intrinsics", 4, 0, 1e5);
     for (int i = 0; i < 4; ++i) camera.intrinsics[i] = k[i];
     if (k[0] <= 0 || k[1] <= 0) map.fail("intrinsics", "fx and fy must be positive");
     camera.distortion = map.optionalNumbers("distortion", 5, -10, 10, {0, 0, 0, 0, 0});
+    camera.maxRangeM = map.optionalNumber("max_range_m", 0.1, 1000, camera.maxRangeM);
     camera.exposureUs = map.optionalNumber("exposure_us", 1, 1e6, camera.exposureUs);
     camera.shutter = map.optionalChoice("shutter", {"global", "rolling"}, camera.shutter);
     camera.lineTimeUs =

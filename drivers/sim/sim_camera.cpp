@@ -63,7 +63,8 @@ void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t first
     const uint32_t w = image.width;
     const bool bayer = image.encoding == "bayer_rggb8";
     const bool mono = image.encoding == "mono8";
-    const uint32_t channels = (bayer || mono) ? 1 : 3;
+    const bool depth = image.encoding == "16UC1";
+    const uint32_t channels = depth ? 2 : (bayer || mono) ? 1 : 3;
     const auto toByte = [](double v) {
         return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
     };
@@ -84,7 +85,18 @@ void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t first
     for (uint32_t v = firstRow; v < image.height; v += rowStep) {
         if (rolling) poseFor(v);
         for (uint32_t u = 0; u < w; ++u) {
-            const auto hit = world_->raycast(from, rotation * rays_[v * w + u], 1e3);
+            const Eigen::Vector3d& ray = rays_[v * w + u];
+            const auto hit = world_->raycast(from, rotation * ray,
+                                             depth ? description_.maxRangeM / ray.x() : 1e3);
+            if (depth) {
+                // Depth along the optical axis in mm (the ray's forward component), 0: no return.
+                const double z = hit ? hit->range * ray.x() : 0;
+                const auto mm = static_cast<uint16_t>(
+                    z > 0 && z <= description_.maxRangeM ? std::lround(z * 1000) : 0);
+                uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * 2];
+                out[0] = static_cast<uint8_t>(mm), out[1] = static_cast<uint8_t>(mm >> 8);
+                continue;
+            }
             const Eigen::Vector3d rgb =
                 hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
             uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * channels];
@@ -105,6 +117,7 @@ void SimCamera::produce(core::Stamp stamp) {
     // The exposure is centred on the stamp; the pose at mid-exposure is rendered (no blur).
     const bool oneChannel =
         description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
+    const uint32_t bytesPerPixel = description_.encoding == "16UC1" ? 2 : oneChannel ? 1 : 3;
 
     auto image = std::make_shared<core::Image>();
     image->header.stamp = stamp;
@@ -112,7 +125,7 @@ void SimCamera::produce(core::Stamp stamp) {
     image->width = description_.width;
     image->height = description_.height;
     image->encoding = description_.encoding;
-    image->step = description_.width * (oneChannel ? 1 : 3);
+    image->step = description_.width * bytesPerPixel;
     image->data.resize(static_cast<size_t>(image->step) * image->height);
     // Rows are independent and the world is const: render them on every core.
     const uint32_t workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));

@@ -41,6 +41,17 @@ TEST(RigDescription, LoadsTheSimulatedRigOfTheReadme) {
     EXPECT_TRUE(rig->hasWorld);
 }
 
+TEST(RigDescription, LoadsTheSimulatedRigWithAnL515) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim_l515.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    ASSERT_EQ(rig->cameras.size(), 3u);
+    EXPECT_EQ(rig->cameras[1].encoding, "16UC1");
+    EXPECT_EQ(rig->cameras[1].width, 1024u);
+    EXPECT_EQ(rig->cameras[1].maxRangeM, 9);
+    EXPECT_EQ(rig->cameras[2].shutter, "rolling");
+    EXPECT_EQ(rig->cameras[2].topicPrefix, "/l515/color");
+}
+
 TEST(RigDescription, LoadsTheRealAviaRig) {
     const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/avia.yaml");
     ASSERT_TRUE(rig.isOk()) << rig.status().message();
@@ -53,14 +64,19 @@ TEST(RigDescription, LoadsTheRealAviaRig) {
 
 TEST(RigDescription, LivoxSettingsAreChecked) {
     const std::string base = "rig: r\nlidars:\n  - name: a\n    driver: livox\n";
-    EXPECT_NE(errorOf(base + "    return_mode: quad\n").find("'quad' is not one of: single, strongest, dual, triple"),
+    EXPECT_NE(errorOf(base + "    return_mode: quad\n")
+                  .find("'quad' is not one of: single, strongest, dual, triple"),
               std::string::npos);
-    EXPECT_NE(errorOf(base + "    host_ip: 192.168.1\n").find("host_ip: '192.168.1' is not an IPv4 address"),
+    EXPECT_NE(errorOf(base + "    host_ip: 192.168.1\n")
+                  .find("host_ip: '192.168.1' is not an IPv4 address"),
               std::string::npos);
-    EXPECT_NE(errorOf(base + "    discovery_port: 70000\n").find("out of range [1, 65535]"), std::string::npos);
-    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2, speed: 3}\n").find("simulator.speed: unknown key"),
+    EXPECT_NE(errorOf(base + "    discovery_port: 70000\n").find("out of range [1, 65535]"),
               std::string::npos);
-    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2}\n").find("need a 'world:' section"), std::string::npos);
+    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2, speed: 3}\n")
+                  .find("simulator.speed: unknown key"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    simulator: {ip: 127.0.0.2}\n").find("need a 'world:' section"),
+              std::string::npos);
 }
 
 TEST(RigDescription, ATypoInAKeyNamesTheKeyTheLineAndTheLikelyFix) {

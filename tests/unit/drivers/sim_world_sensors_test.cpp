@@ -159,6 +159,43 @@ TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
     EXPECT_GT(rowDiff(125), 500);
 }
 
+TEST(SimCameraInTheWorld, AnL515LikeDepthCameraMeasuresMillimetresUpToItsRange) {
+    const auto world = walkIn("corridor");
+    core::CameraDescription d;
+    d.name = "l515_depth";
+    d.width = 256, d.height = 192;  // the L515's 1024 x 768, scaled down for the test
+    d.intrinsics = {180, 180, 128, 96};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.encoding = "16UC1";
+    d.maxRangeM = 9;
+    SimCamera camera(d, world);
+    const core::Stamp t = world->origin() + std::chrono::seconds(6);
+    const auto image = produce<core::Image>(camera, t, 1)[0];
+    EXPECT_EQ(image->step, 512u);
+    const auto pose = world->poseAt(t);
+    int checked = 0, beyondRange = 0;
+    for (uint32_t v = 0; v < d.height; v += 7) {
+        for (uint32_t u = 0; u < d.width; u += 7) {
+            const uint16_t mm = image->data[v * image->step + 2 * u] |
+                                (image->data[v * image->step + 2 * u + 1] << 8);
+            const Eigen::Vector3d ray =
+                Eigen::Vector3d(1, -(u + 0.5 - 128) / 180, -(v + 0.5 - 96) / 180).normalized();
+            const auto hit = world->raycast(pose.position, pose.orientation * ray, 1000);
+            ASSERT_TRUE(hit);  // the corridor is closed
+            const double z = hit->range * ray.x();
+            if (z > 9) {
+                EXPECT_EQ(mm, 0) << "beyond 9 m the L515 returns nothing";
+                ++beyondRange;
+            } else {
+                EXPECT_NEAR(mm, z * 1000, 1.0);
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 200);
+    EXPECT_GT(beyondRange, 10);  // down a 40 m corridor, the far end is out of range
+}
+
 TEST(SimCameraInTheWorld, GroundTruthPointsProjectOntoTheirTexture) {
     const auto world = walkIn("room");
     core::CameraDescription d;

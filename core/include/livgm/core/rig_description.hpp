@@ -80,7 +80,8 @@ struct CameraDescription {
     uint32_t width = 640;
     uint32_t height = 512;
     double rateHz = 10;
-    std::string encoding = "bayer_rggb8";
+    std::string encoding = "bayer_rggb8";  // or rgb8, mono8; 16UC1 makes it a depth camera (mm)
+    double maxRangeM = 1000;  // depth cameras: farther is 0 (no return), e.g. 9 m for the L515
     std::array<double, 4> intrinsics{};  // fx fy cx cy, pixels
     std::vector<double> distortion;      // plumb_bob: k1 k2 p1 p2 k3
     double exposureUs = 5000;
