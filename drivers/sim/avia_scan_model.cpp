@@ -5,18 +5,7 @@
 
 namespace livgm::drivers::sim {
 
-AviaScanModel::AviaScanModel(std::shared_ptr<const World> world, const core::Extrinsic& extrinsic,
-                             double maxRangeM, double rangeNoiseM, uint64_t seed)
-    : world_(std::move(world)),
-      bodyFromSensor_(toIsometry(extrinsic)),
-      maxRangeM_(maxRangeM),
-      rangeNoiseM_(rangeNoiseM),
-      noise_(seed) {}
-
-Eigen::Vector3d AviaScanModel::direction(uint64_t n, int& laser) {
-    // A rose curve r = cos(k·φ) with an irrational k never closes, so coverage keeps growing
-    // with integration time, as the Avia's does. The six lasers trace it rotated by 60°, and
-    // shot n is fired by laser n mod 6 (the vendor's line assignment).
+Eigen::Vector3d aviaRosette(uint64_t n, int& laser) {
     constexpr double kHalfWidth = 70.4 / 2 * M_PI / 180, kHalfHeight = 77.2 / 2 * M_PI / 180;
     constexpr double kPetals = 1.6180339887;
     constexpr double kShotsPerLaserPerSecond = 240000.0 / 6;
@@ -26,55 +15,40 @@ Eigen::Vector3d AviaScanModel::direction(uint64_t n, int& laser) {
     const double r = std::cos(kPetals * phi);
     const double azimuth = kHalfWidth * r * std::cos(phi);
     const double elevation = kHalfHeight * r * std::sin(phi);
-    return Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
-                           std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+            std::sin(elevation)};
 }
 
-std::optional<Shot> measureBeam(const World& world, const Eigen::Isometry3d& bodyFromSensor,
-                                const Eigen::Vector3d& dirSensor, core::Stamp t, double maxRangeM,
-                                double rangeNoiseM, GaussianNoise& noise) {
-    // Each shot sees the world from where the rig is at that shot's own time.
-    const RigPose pose = world.poseAt(t);
-    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor.translation();
-    const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor.linear() * dirSensor;
-    // The beam goes through transparent glass and comes back oddly from noisy glass.
-    const auto hit = world.lidarReturn(from, dirWorld, maxRangeM, noise.uniform());
-    if (!hit) return std::nullopt;
-    return Shot{dirSensor * (hit->range + noise(rangeNoiseM)), hit->reflectivity, 0};
+Eigen::Vector3d spinning128(uint64_t n, int& beam) {
+    beam = static_cast<int>(n % kSpinningBeams);
+    const auto column = static_cast<double>((n / kSpinningBeams) % kSpinningColumns);
+    const double azimuth = 2 * M_PI * column / kSpinningColumns;
+    const double elevation = (22.5 - 45.0 * beam / (kSpinningBeams - 1)) * M_PI / 180;
+    return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+            std::sin(elevation)};
 }
 
-std::optional<Shot> AviaScanModel::measure(uint64_t n, core::Stamp t) {
-    int laser = 0;
-    const Eigen::Vector3d dir = direction(n, laser);
-    auto shot = measureBeam(*world_, bodyFromSensor_, dir, t, maxRangeM_, rangeNoiseM_, noise_);
-    if (shot) shot->laser = laser;
-    return shot;
-}
-
-SpinningScanModel::SpinningScanModel(std::shared_ptr<const World> world,
-                                     const core::Extrinsic& extrinsic, double maxRangeM,
-                                     double rangeNoiseM, uint64_t seed)
-    : world_(std::move(world)),
+ScanModel::ScanModel(ScanPattern pattern, std::shared_ptr<const World> world,
+                     const core::Extrinsic& extrinsic, double maxRangeM, double rangeNoiseM,
+                     uint64_t seed)
+    : pattern_(pattern),
+      world_(std::move(world)),
       bodyFromSensor_(toIsometry(extrinsic)),
       maxRangeM_(maxRangeM),
       rangeNoiseM_(rangeNoiseM),
       noise_(seed) {}
 
-Eigen::Vector3d SpinningScanModel::direction(uint64_t n, int& beam) {
-    beam = static_cast<int>(n % kBeams);
-    const auto column = static_cast<double>((n / kBeams) % kColumns);
-    const double azimuth = 2 * M_PI * column / kColumns;
-    const double elevation = (22.5 - 45.0 * beam / (kBeams - 1)) * M_PI / 180;
-    return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-            std::sin(elevation)};
-}
-
-std::optional<Shot> SpinningScanModel::measure(uint64_t n, core::Stamp t) {
-    int beam = 0;
-    const Eigen::Vector3d dir = direction(n, beam);
-    auto shot = measureBeam(*world_, bodyFromSensor_, dir, t, maxRangeM_, rangeNoiseM_, noise_);
-    if (shot) shot->laser = beam;
-    return shot;
+std::optional<Shot> ScanModel::measure(uint64_t n, core::Stamp t) {
+    // Each shot sees the world from where the rig is at that shot's own time.
+    int line = 0;
+    const Eigen::Vector3d dirSensor = pattern_(n, line);
+    const RigPose pose = world_->poseAt(t);
+    const Eigen::Vector3d from = pose.position + pose.orientation * bodyFromSensor_.translation();
+    const Eigen::Vector3d dirWorld = pose.orientation * bodyFromSensor_.linear() * dirSensor;
+    // The beam goes through transparent glass and comes back oddly from noisy glass.
+    const auto hit = world_->lidarReturn(from, dirWorld, maxRangeM_, noise_.uniform());
+    if (!hit) return std::nullopt;
+    return Shot{dirSensor * (hit->range + noise_(rangeNoiseM_)), hit->reflectivity, line};
 }
 
 }  // namespace livgm::drivers::sim

@@ -27,7 +27,7 @@ constexpr auto kBroadcastPeriod = std::chrono::seconds(1);
 uint8_t pointDataType(uint8_t returnMode, bool spherical) {
     const uint8_t base = returnMode == static_cast<uint8_t>(ReturnMode::Dual)     ? 4
                          : returnMode == static_cast<uint8_t>(ReturnMode::Triple) ? 7
-                                                                                   : 2;
+                                                                                  : 2;
     return static_cast<uint8_t>(base + (spherical ? 1 : 0));
 }
 
@@ -42,23 +42,27 @@ void put(std::vector<uint8_t>& out, T v) {
 
 SimAvia::SimAvia(SimAviaOptions options, std::shared_ptr<const World> world)
     : options_(std::move(options)),
-      model_(world, options_.extrinsic, 190, options_.rangeNoiseM, world->seed() * 31 + 5),
+      model_(aviaRosette, world, options_.extrinsic, 190, options_.rangeNoiseM,
+             world->seed() * 31 + 5),
       // The device's free-running clock started "powering up" an arbitrary while ago.
       powerOn_(core::rigNow() - std::chrono::seconds(1234)),
       returnMode_(static_cast<uint8_t>(options_.returnMode)) {}
 
 SimAvia::~SimAvia() { (void)stop(); }
 
-bool SimAvia::mayReach(uint32_t address) const { return options_.allowNonLoopback || net::isLoopback(address); }
+bool SimAvia::mayReach(uint32_t address) const {
+    return options_.allowNonLoopback || net::isLoopback(address);
+}
 
 Status SimAvia::configure(core::Bus&) {
     if (!mayReach(options_.host.address)) {
-        return Status(StatusCode::InvalidInput, "the simulated Avia sends only to loopback addresses; " +
-                                                    net::formatIpv4(options_.host.address) +
-                                                    " needs --allow-non-loopback");
+        return Status(StatusCode::InvalidInput,
+                      "the simulated Avia sends only to loopback addresses; " +
+                          net::formatIpv4(options_.host.address) + " needs --allow-non-loopback");
     }
     auto command = net::UdpSocket::bind({options_.ip, kDeviceCommandPort});
-    if (!command.isOk()) return Status(StatusCode::IoError, name() + ": " + command.status().message());
+    if (!command.isOk())
+        return Status(StatusCode::IoError, name() + ": " + command.status().message());
     auto data = net::UdpSocket::bind({options_.ip, 0});
     if (!data.isOk()) return Status(StatusCode::IoError, name() + ": " + data.status().message());
     commandSocket_ = std::move(command).value();
@@ -68,7 +72,8 @@ Status SimAvia::configure(core::Bus&) {
 }
 
 Status SimAvia::start() {
-    if (state_ != DeviceState::Configured) return Status(StatusCode::Internal, name() + ": start needs configure");
+    if (state_ != DeviceState::Configured)
+        return Status(StatusCode::Internal, name() + ": start needs configure");
     stop_ = false;
     state_ = DeviceState::Running;
     control_ = std::thread([this] { controlLoop(); });
@@ -88,25 +93,36 @@ WorkState SimAvia::workState() const {
     if (errorState_) return WorkState::Error;
     std::lock_guard lock(mutex_);
     const auto sinceConnect = std::chrono::steady_clock::now() - connectedAt_;
-    return sinceConnect < std::chrono::duration<double>(options_.initSeconds) ? WorkState::Initialising
-                                                                               : WorkState::Normal;
+    return sinceConnect < std::chrono::duration<double>(options_.initSeconds)
+               ? WorkState::Initialising
+               : WorkState::Normal;
 }
 
 uint32_t SimAvia::statusWord() const {
     StatusWord s;
     switch (options_.timeSync) {
-        case TimestampType::Ptp: s.ptpOk = true, s.timeSync = TimeSyncSource::Ptp; break;
-        case TimestampType::Gps: s.ppsOk = true, s.timeSync = TimeSyncSource::Gps; break;
-        case TimestampType::Pps: s.ppsOk = true, s.timeSync = TimeSyncSource::Pps; break;
-        default: break;
+        case TimestampType::Ptp:
+            s.ptpOk = true, s.timeSync = TimeSyncSource::Ptp;
+            break;
+        case TimestampType::Gps:
+            s.ppsOk = true, s.timeSync = TimeSyncSource::Gps;
+            break;
+        case TimestampType::Pps:
+            s.ppsOk = true, s.timeSync = TimeSyncSource::Pps;
+            break;
+        default:
+            break;
     }
-    if (timeSyncLost_) s.ppsOk = s.ptpOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
+    if (timeSyncLost_)
+        s.ppsOk = s.ptpOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
     if (errorState_) s.motor = 2, s.system = 2;
     return s.encode();
 }
 
-void SimAvia::sendAck(const ControlFrame& request, std::vector<uint8_t> payload, const net::Endpoint& to) {
-    const ControlFrame ack{FrameType::Ack, request.sequence, request.commandSet, request.commandId, std::move(payload)};
+void SimAvia::sendAck(const ControlFrame& request, std::vector<uint8_t> payload,
+                      const net::Endpoint& to) {
+    const ControlFrame ack{FrameType::Ack, request.sequence, request.commandSet, request.commandId,
+                           std::move(payload)};
     (void)commandSocket_.sendTo(to, encodeFrame(ack));
 }
 
@@ -134,16 +150,18 @@ void SimAvia::handleCommand(const ControlFrame& f, const net::Endpoint& from) {
     {
         std::lock_guard lock(mutex_);
         if (!connected_ || !(from == hostCommand_)) return;  // a device serves only its host
-        lastHeartbeat_ = now;  // any command keeps the session alive
+        lastHeartbeat_ = now;                                // any command keeps the session alive
     }
     if (f.type != FrameType::Command) return;
     if (general) {
         switch (f.commandId) {
-            case general::kDeviceInfo: return sendAck(f, {0, 3, 8, 0, 0}, from);  // firmware 03.08.00.00
+            case general::kDeviceInfo:
+                return sendAck(f, {0, 3, 8, 0, 0}, from);  // firmware 03.08.00.00
             case general::kHeartbeat: {
                 const WorkState s = workState();
                 const auto elapsed = std::chrono::duration<double>(now - connectedAt_).count();
-                const uint32_t progress = static_cast<uint32_t>(std::min(99.0, 100 * elapsed / std::max(options_.initSeconds, 1e-3)));
+                const uint32_t progress = static_cast<uint32_t>(
+                    std::min(99.0, 100 * elapsed / std::max(options_.initSeconds, 1e-3)));
                 std::vector<uint8_t> p = {0, static_cast<uint8_t>(s), 0};
                 put<uint32_t>(p, s == WorkState::Initialising ? progress : statusWord());
                 return sendAck(f, p, from);
@@ -163,8 +181,10 @@ void SimAvia::handleCommand(const ControlFrame& f, const net::Endpoint& from) {
                 sampling_ = false;
                 connected_ = false;
                 break;
-            case general::kWriteConfig: return sendAck(f, {0, 0, 0, 0}, from);
-            default: break;
+            case general::kWriteConfig:
+                return sendAck(f, {0, 0, 0, 0}, from);
+            default:
+                break;
         }
         return sendAck(f, {0}, from);
     }
@@ -175,13 +195,17 @@ void SimAvia::handleCommand(const ControlFrame& f, const net::Endpoint& from) {
                 if (f.payload.empty() || f.payload[0] > 3) return sendAck(f, {1}, from);
                 returnMode_ = f.payload[0];
                 return sendAck(f, {0}, from);
-            case lidar::kGetReturnMode: return sendAck(f, {0, returnMode_}, from);
+            case lidar::kGetReturnMode:
+                return sendAck(f, {0, returnMode_}, from);
             case lidar::kSetImuRate:
                 imuOn_ = !f.payload.empty() && f.payload[0] == 1;
                 return sendAck(f, {0}, from);
-            case lidar::kGetImuRate: return sendAck(f, {0, static_cast<uint8_t>(imuOn_)}, from);
-            case lidar::kReadExtrinsic: return sendAck(f, std::vector<uint8_t>(25, 0), from);
-            default: return sendAck(f, {0}, from);
+            case lidar::kGetImuRate:
+                return sendAck(f, {0, static_cast<uint8_t>(imuOn_)}, from);
+            case lidar::kReadExtrinsic:
+                return sendAck(f, std::vector<uint8_t>(25, 0), from);
+            default:
+                return sendAck(f, {0}, from);
         }
     }
     sendAck(f, {1}, from);  // an unknown command set
@@ -212,7 +236,8 @@ void SimAvia::controlLoop() {
         net::Endpoint from;
         while (auto n = commandSocket_.receive(buffer, from)) {
             ControlFrame frame;
-            if (*n > buffer.size() || parseFrame(std::span(buffer).first(*n), frame) != FrameError::None) {
+            if (*n > buffer.size() ||
+                parseFrame(std::span(buffer).first(*n), frame) != FrameError::None) {
                 ++badFrames_;
                 continue;
             }
@@ -225,12 +250,19 @@ void SimAvia::stamp(PacketHeader& header, core::Stamp t) const {
     const TimestampType type = timeSyncLost_ ? TimestampType::NoSync : options_.timeSync;
     header.timestampType = type;
     switch (type) {
-        case TimestampType::Ptp: encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds()), header.timestamp); break;
-        case TimestampType::Gps: encodeUtcTimestamp(t.nanoseconds(), header.timestamp); break;
-        case TimestampType::Pps:
-            encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds() % 1'000'000'000), header.timestamp);
+        case TimestampType::Ptp:
+            encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds()), header.timestamp);
             break;
-        default: encodeU64Timestamp(static_cast<uint64_t>((t - powerOn_).count()), header.timestamp); break;
+        case TimestampType::Gps:
+            encodeUtcTimestamp(t.nanoseconds(), header.timestamp);
+            break;
+        case TimestampType::Pps:
+            encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds() % 1'000'000'000),
+                               header.timestamp);
+            break;
+        default:
+            encodeU64Timestamp(static_cast<uint64_t>((t - powerOn_).count()), header.timestamp);
+            break;
     }
 }
 
@@ -254,9 +286,11 @@ void SimAvia::sendPoints(core::Stamp start) {
     for (int i = 0; i < records; ++i, ++shot_) {
         const auto shot = model_.measure(shot_, start + core::Duration(i * kAviaPointIntervalNs));
         const Eigen::Vector3d p = shot ? shot->point : Eigen::Vector3d::Zero();
-        const uint8_t reflectivity = shot ? static_cast<uint8_t>(std::lround(255 * shot->reflectivity)) : 0;
+        const uint8_t reflectivity =
+            shot ? static_cast<uint8_t>(std::lround(255 * shot->reflectivity)) : 0;
         const double depth = p.norm();
-        const auto theta = static_cast<uint16_t>(depth > 0 ? std::lround(std::acos(p.z() / depth) * 18000 / M_PI) : 0);
+        const auto theta = static_cast<uint16_t>(
+            depth > 0 ? std::lround(std::acos(p.z() / depth) * 18000 / M_PI) : 0);
         double phiDeg = std::atan2(p.y(), p.x()) * 180 / M_PI;
         if (phiDeg < 0) phiDeg += 360;
         const auto phi = static_cast<uint16_t>(std::lround(phiDeg * 100) % 36000);
@@ -266,7 +300,8 @@ void SimAvia::sendPoints(core::Stamp start) {
             const auto tag = static_cast<uint8_t>(r << 4);
             const auto refl = static_cast<uint8_t>(reflectivity >> r);
             if (!spherical) {
-                for (int k = 0; k < 3; ++k) put<int32_t>(packet, static_cast<int32_t>(std::lround(p[k] * 1000)));
+                for (int k = 0; k < 3; ++k)
+                    put<int32_t>(packet, static_cast<int32_t>(std::lround(p[k] * 1000)));
                 packet.push_back(refl), packet.push_back(tag);
             } else {
                 put<uint32_t>(packet, static_cast<uint32_t>(std::lround(depth * 1000)));
@@ -275,7 +310,8 @@ void SimAvia::sendPoints(core::Stamp start) {
             }
         }
     }
-    if (uint32_t drop = toDrop_.load(); drop > 0 && toDrop_.compare_exchange_strong(drop, drop - 1)) return;
+    if (uint32_t drop = toDrop_.load(); drop > 0 && toDrop_.compare_exchange_strong(drop, drop - 1))
+        return;
     if (mayReach(to.address) && dataSocket_.sendTo(to, packet).isOk()) ++packets_;
 }
 
@@ -294,7 +330,8 @@ void SimAvia::sendImu(core::Stamp t) {
     std::vector<uint8_t> packet;
     encodePacketHeader(header, packet);
     for (int k = 0; k < 3; ++k) put<float>(packet, static_cast<float>(motion.angularVelocity[k]));
-    for (int k = 0; k < 3; ++k) put<float>(packet, static_cast<float>(motion.specificForce[k] / kGravity));
+    for (int k = 0; k < 3; ++k)
+        put<float>(packet, static_cast<float>(motion.specificForce[k] / kGravity));
     if (mayReach(to.address) && dataSocket_.sendTo(to, packet).isOk()) ++imuPackets_;
 }
 
@@ -313,7 +350,8 @@ void SimAvia::dataLoop() {
             std::lock_guard lock(mutex_);
             mode = returnMode_, spherical = spherical_;
         }
-        const int64_t period = recordsPerPacket(pointDataType(mode, spherical)) * kAviaPointIntervalNs;
+        const int64_t period =
+            recordsPerPacket(pointDataType(mode, spherical)) * kAviaPointIntervalNs;
         if (!nextPacket) nextPacket = now, nextImu = now;
         // A packet leaves once its last shot is measured; falling far behind (an overloaded
         // host) skips ahead, which the driver sees and counts as lost packets.
@@ -331,8 +369,11 @@ void SimAvia::dataLoop() {
 }
 
 std::map<std::string, uint64_t> SimAvia::counters() const {
-    return {{"broadcasts", broadcasts_.load()}, {"packets_sent", packets_.load()}, {"imu_sent", imuPackets_.load()},
-            {"commands", commands_.load()}, {"bad_frames", badFrames_.load()}};
+    return {{"broadcasts", broadcasts_.load()},
+            {"packets_sent", packets_.load()},
+            {"imu_sent", imuPackets_.load()},
+            {"commands", commands_.load()},
+            {"bad_frames", badFrames_.load()}};
 }
 
 }  // namespace livgm::drivers::sim
@@ -340,20 +381,19 @@ std::map<std::string, uint64_t> SimAvia::counters() const {
 namespace livgm::drivers {
 
 using namespace livox;
-using sim::World;
 using core::Status;
 using core::StatusCode;
+using sim::World;
 
-core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
-                                                                 const core::WorldDescription& world,
-                                                                 core::Stamp worldOrigin) {
+core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
+    const SimulatedAviaSpec& spec, const core::WorldDescription& world, core::Stamp worldOrigin) {
     auto made = World::fromDescription(world, worldOrigin);
     if (!made.isOk()) return made.status();
     return createSimulatedAvia(spec, std::move(made).value());
 }
 
-core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
-                                                                 std::shared_ptr<const sim::World> world) {
+core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
+    const SimulatedAviaSpec& spec, std::shared_ptr<const sim::World> world) {
     const auto bad = [](const std::string& what) { return Status(StatusCode::InvalidInput, what); };
     const auto ip = net::parseIpv4(spec.ip);
     const auto host = net::parseIpv4(spec.hostIp);

@@ -20,9 +20,9 @@ namespace livgm::drivers::sim {
 
 struct SimAviaOptions {
     std::string name = "avia-sim";
-    uint32_t ip = 0x7F000002;                      // binds <ip>:65000
-    std::string broadcastCode = "SIMAVIA00000001";  // 15 characters
-    net::Endpoint host{0x7F000001, livox::kDiscoveryPort};  // where broadcasts go
+    uint32_t ip = 0x7F000002;                                 // binds <ip>:65000
+    std::string broadcastCode = "SIMAVIA00000001";            // 15 characters
+    net::Endpoint host{0x7F000001, livox::kDiscoveryPort};    // where broadcasts go
     livox::ReturnMode returnMode = livox::ReturnMode::First;  // until the host sets one
     double initSeconds = 2;
     livox::TimestampType timeSync = livox::TimestampType::NoSync;
@@ -36,7 +36,7 @@ struct SimAviaOptions {
 
 // Thread-safe: the fault controls may be called from any thread while it runs.
 class SimAvia final : public SimulatedAvia {
-public:
+  public:
     SimAvia(SimAviaOptions options, std::shared_ptr<const World> world);
     ~SimAvia() override;
 
@@ -54,11 +54,12 @@ public:
     bool hostConnected() const override { return connected_.load(); }
     bool sampling() const override { return sampling_.load(); }
 
-private:
+  private:
     void controlLoop();
     void dataLoop();
     void handleCommand(const livox::ControlFrame& frame, const net::Endpoint& from);
-    void sendAck(const livox::ControlFrame& request, std::vector<uint8_t> payload, const net::Endpoint& to);
+    void sendAck(const livox::ControlFrame& request, std::vector<uint8_t> payload,
+                 const net::Endpoint& to);
     livox::WorkState workState() const;
     uint32_t statusWord() const;
     void sendPoints(core::Stamp packetStart);
@@ -67,7 +68,7 @@ private:
     bool mayReach(uint32_t address) const;
 
     const SimAviaOptions options_;
-    AviaScanModel model_;
+    ScanModel model_;
     std::atomic<DeviceState> state_{DeviceState::Unconfigured};
     std::atomic<bool> stop_{false};
     std::thread control_, data_;
@@ -96,7 +97,7 @@ private:
 namespace livgm::drivers {
 
 // For the factory: a simulated Avia in a world other drivers share.
-core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
-                                                                 std::shared_ptr<const sim::World> world);
+core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
+    const SimulatedAviaSpec& spec, std::shared_ptr<const sim::World> world);
 
 }  // namespace livgm::drivers

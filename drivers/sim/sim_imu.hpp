@@ -5,9 +5,9 @@
 #include <atomic>
 #include <memory>
 
-#include "world_types.hpp"
 #include "gaussian_noise.hpp"
 #include "livgm/drivers/periodic_device.hpp"
+#include "world_types.hpp"
 
 namespace livgm::drivers::sim {
 

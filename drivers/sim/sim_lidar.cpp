@@ -8,10 +8,9 @@ namespace livgm::drivers::sim {
 SimLidar::SimLidar(const core::LidarDescription& description, std::shared_ptr<const World> world)
     : PeriodicDevice(description.name, description.scanPeriod, world->origin()),
       description_(description),
-      avia_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
-            world->seed() * 7919 + 1),
-      spinning_(world, description.extrinsic, description.maxRangeM, description.rangeNoiseM,
-                world->seed() * 7919 + 1) {}
+      model_(description.model == "os1_128" ? spinning128 : aviaRosette, world,
+             description.extrinsic, description.maxRangeM, description.rangeNoiseM,
+             world->seed() * 7919 + 1) {}
 
 void SimLidar::produce(core::Stamp stamp) {
     auto cloud = std::make_shared<core::PointCloud>();
@@ -23,22 +22,20 @@ void SimLidar::produce(core::Stamp stamp) {
     cloud->points.reserve(count);
     for (uint64_t i = 0; i < count; ++i, ++shot_) {
         // The Avia fires one shot at a time; a spinning LiDAR fires a column of beams together.
-        const uint64_t slot = description_.model == "os1_128"
-                                  ? i / SpinningScanModel::kBeams * SpinningScanModel::kBeams
-                                  : i;
+        const uint64_t slot =
+            description_.model == "os1_128" ? i / kSpinningBeams * kSpinningBeams : i;
         const auto offset =
             static_cast<uint32_t>(std::llround(static_cast<double>(slot) * spacingNs));
         // The device clock runs timeOffset ahead: what it stamps t happened at t − offset.
         const core::Stamp t = stamp + core::Duration(offset) - description_.timeOffset;
-        const auto shot =
-            description_.model == "os1_128" ? spinning_.measure(shot_, t) : avia_.measure(shot_, t);
+        const auto shot = model_.measure(shot_, t);
         if (!shot) continue;  // no return: the Avia reports nothing either
         core::LidarPoint point;
         point.x = static_cast<float>(shot->point.x());
         point.y = static_cast<float>(shot->point.y());
         point.z = static_cast<float>(shot->point.z());
         point.intensity = static_cast<float>(std::round(255 * shot->reflectivity));
-        point.line = static_cast<uint8_t>(shot->laser);
+        point.line = static_cast<uint8_t>(shot->line);
         point.offsetNs = offset;
         cloud->points.push_back(point);
     }

@@ -25,8 +25,7 @@ class SimLidar final : public PeriodicDevice {
 
   private:
     core::LidarDescription description_;
-    AviaScanModel avia_;
-    SpinningScanModel spinning_;
+    ScanModel model_;
     uint64_t shot_ = 0;
     mutable std::mutex countersMutex_;
     uint64_t scans_ = 0, points_ = 0;
