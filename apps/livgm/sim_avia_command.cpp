@@ -20,6 +20,8 @@ struct SimAviaArgs {
     drivers::SimulatedAviaSpec spec;
     std::string duration = "0";
     uint64_t seed = 1;
+    std::string scene = "box_room";
+    std::string trajectory = "circle_walk";
 };
 
 int runSimAvia(const SimAviaArgs& a) {
@@ -30,6 +32,8 @@ int runSimAvia(const SimAviaArgs& a) {
     }
     core::WorldDescription world;
     world.seed = a.seed;
+    world.scene = a.scene;
+    world.trajectory = a.trajectory;
     auto avia = drivers::createSimulatedAvia(a.spec, world, core::rigNow());
     if (!avia.isOk()) {
         std::cerr << "livgm sim avia: " << avia.status().message() << "\n";
@@ -95,7 +99,13 @@ Command addSimAviaCommand(CLI::App& app) {
         ->capture_default_str();
     app.add_option("--duration", a->duration, "Run this long (0: until Ctrl-C or SIGTERM)")
         ->capture_default_str();
-    app.add_option("--seed", a->seed, "Seed of the range noise")->capture_default_str();
+    app.add_option("--seed", a->seed, "Seed of the range noise and of the walk's gait")
+        ->capture_default_str();
+    app.add_option("--scene", a->scene, "Scene of sim/scenes/ the device sees")
+        ->capture_default_str();
+    app.add_option("--trajectory", a->trajectory, "circle_walk, handheld_walk or still")
+        ->check(CLI::IsMember({"circle_walk", "handheld_walk", "still"}))
+        ->capture_default_str();
     app.add_flag("--allow-non-loopback", spec.allowNonLoopback,
                  "Allow sending outside 127.0.0.0/8 (only on a network you own)");
     return [a] { return runSimAvia(*a); };

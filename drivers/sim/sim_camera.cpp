@@ -2,6 +2,7 @@
 #include "sim_camera.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <thread>
 
@@ -68,24 +69,36 @@ void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t first
     const auto toByte = [](double v) {
         return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
     };
-    // Global shutter: every row at mid-exposure. Rolling: row v at its own readout time around
-    // the stamp (which is the middle row's), with the pose of that moment.
-    Eigen::Matrix3d rotation;
-    Eigen::Vector3d from;
-    const auto poseFor = [&](uint32_t row) {
-        const double rowOffset = rolling ? (static_cast<double>(row) - image.height / 2.0) *
-                                               description_.lineTimeUs * 1e3
-                                         : 0;
-        const RigPose pose = world_->poseAt(stamp - description_.timeOffset +
-                                            core::Duration(static_cast<int64_t>(rowOffset)));
-        rotation = pose.orientation * bodyFromCamera_.linear();
-        from = pose.position + pose.orientation * bodyFromCamera_.translation();
+    // Global shutter: every row at the stamp (mid-exposure). Rolling: row v read out at its
+    // own time around the stamp (which is the middle row's). Within the exposure, each pixel
+    // takes one of four poses spread over the exposure time, chosen by a hash of the pixel:
+    // motion blurs the image as a long exposure does, for the cost of one ray per pixel.
+    constexpr int kStrata = 4;
+    std::array<Eigen::Matrix3d, kStrata> rotations;
+    std::array<Eigen::Vector3d, kStrata> origins;
+    const auto posesFor = [&](uint32_t row) {
+        const double rowNs = rolling ? (static_cast<double>(row) - image.height / 2.0) *
+                                           description_.lineTimeUs * 1e3
+                                     : 0;
+        for (int k = 0; k < kStrata; ++k) {
+            // A time-of-flight depth frame is taken as one instant.
+            const double exposureNs = depth ? 0 : description_.exposureUs * 1e3;
+            const double withinNs = ((k + 0.5) / kStrata - 0.5) * exposureNs;
+            const RigPose pose =
+                world_->poseAt(stamp - description_.timeOffset +
+                               core::Duration(static_cast<int64_t>(rowNs + withinNs)));
+            rotations[k] = pose.orientation * bodyFromCamera_.linear();
+            origins[k] = pose.position + pose.orientation * bodyFromCamera_.translation();
+        }
     };
-    poseFor(image.height / 2);
+    posesFor(image.height / 2);
     for (uint32_t v = firstRow; v < image.height; v += rowStep) {
-        if (rolling) poseFor(v);
+        if (rolling) posesFor(v);
         for (uint32_t u = 0; u < w; ++u) {
             const Eigen::Vector3d& ray = rays_[v * w + u];
+            const int k = static_cast<int>(((u * 73856093u) ^ (v * 19349663u)) % kStrata);
+            const Eigen::Matrix3d& rotation = rotations[k];
+            const Eigen::Vector3d& from = origins[k];
             const auto hit = world_->raycast(from, rotation * ray,
                                              depth ? description_.maxRangeM / ray.x() : 1e3);
             if (depth) {

@@ -159,6 +159,27 @@ TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
     EXPECT_GT(rowDiff(125), 500);
 }
 
+TEST(SimCameraInTheWorld, ALongExposureBlursTheImageWhileWalking) {
+    const auto world = walkIn("room");
+    core::CameraDescription d;
+    d.name = "camera";
+    d.width = 160, d.height = 128;
+    d.intrinsics = {100, 100, 80, 64};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.encoding = "mono8";
+    d.exposureUs = 10;
+    SimCamera sharp(d, world);
+    d.exposureUs = 40000;
+    SimCamera blurred(d, world);
+    const core::Stamp t = world->origin() + std::chrono::seconds(7);
+    const auto a = produce<core::Image>(sharp, t, 1)[0];
+    const auto b = produce<core::Image>(blurred, t, 1)[0];
+    int differing = 0;
+    for (size_t i = 0; i < a->data.size(); ++i) differing += std::abs(a->data[i] - b->data[i]) > 10;
+    // 40 ms of walking moves edges by several pixels; 10 µs moves nothing.
+    EXPECT_GT(differing, static_cast<int>(a->data.size() / 20));
+}
+
 TEST(SimCameraInTheWorld, AnL515LikeDepthCameraMeasuresMillimetresUpToItsRange) {
     const auto world = walkIn("corridor");
     core::CameraDescription d;
