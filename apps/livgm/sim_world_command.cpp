@@ -160,8 +160,10 @@ Command addSimWorldCommand(CLI::App& app) {
     app.add_option("--seed", a->seed, "Seed of the walk's gait and of every sensor's noise")
         ->capture_default_str();
     app.add_option("--out", a->out, "Folder for the session folder")->capture_default_str();
-    app.add_option("--trajectory", a->trajectory, "handheld_walk, circle_walk or still")
-        ->check(CLI::IsMember({"handheld_walk", "circle_walk", "still"}))
+    app.add_option(
+           "--trajectory", a->trajectory,
+           "handheld_walk, waypoints (the walk's path without the gait), circle_walk or still")
+        ->check(CLI::IsMember({"handheld_walk", "waypoints", "circle_walk", "still"}))
         ->capture_default_str();
     app.add_option("--compression", a->compression, "Chunk compression: zstd, lz4 or none")
         ->capture_default_str();

@@ -46,7 +46,8 @@ class CircleWalk final : public Trajectory {
 
 class HandheldWalk final : public Trajectory {
   public:
-    HandheldWalk(const WalkPath& path, double speed, uint64_t seed) : height_(path.heightM) {
+    HandheldWalk(const WalkPath& path, double speed, uint64_t seed, bool gait)
+        : height_(path.heightM), gait_(gait) {
         // Control points: closed loops wrap around; open paths repeat their ends so the spline
         // starts and stops at them.
         const auto& w = path.waypoints;
@@ -73,7 +74,8 @@ class HandheldWalk final : public Trajectory {
             }
         }
         const double duration = std::max(length, 1e-3) / speed / static_cast<double>(segments);
-        for (size_t i = 0; i < segments; ++i) starts_.push_back(duration * i), durations_.push_back(duration);
+        for (size_t i = 0; i < segments; ++i)
+            starts_.push_back(duration * i), durations_.push_back(duration);
         total_ = duration * static_cast<double>(segments);
         std::mt19937_64 random(seed);
         std::uniform_real_distribution<double> phase(0, 2 * M_PI);
@@ -84,7 +86,7 @@ class HandheldWalk final : public Trajectory {
         // Still for 1 s, then a smooth start over 2 s: τ is the walked time.
         const double tau = walkedTime(t);
         const double presence = std::clamp((t - 1) / 2, 0.0, 1.0);  // gait grows with the pace
-        const double g = presence * presence * (3 - 2 * presence);
+        const double g = gait_ ? presence * presence * (3 - 2 * presence) : 0;
         double local = loop_ ? std::fmod(tau, total_) : std::min(tau, total_ - 1e-9);
         size_t i = std::upper_bound(starts_.begin(), starts_.end(), local) - starts_.begin() - 1;
         const double u = (local - starts_[i]) / durations_[i];
@@ -131,6 +133,7 @@ class HandheldWalk final : public Trajectory {
     std::vector<double> starts_, durations_;
     double total_ = 0, height_;
     bool loop_ = true;
+    bool gait_;
     double phases_[7] = {};
 };
 
@@ -143,7 +146,10 @@ std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& c, double r, d
     return std::make_unique<CircleWalk>(c, r, v);
 }
 std::unique_ptr<Trajectory> makeHandheldWalk(const WalkPath& path, double v, uint64_t seed) {
-    return std::make_unique<HandheldWalk>(path, v, seed);
+    return std::make_unique<HandheldWalk>(path, v, seed, true);
+}
+std::unique_ptr<Trajectory> makeScriptedPath(const WalkPath& path, double v) {
+    return std::make_unique<HandheldWalk>(path, v, 0, false);
 }
 
 }  // namespace livgm::sim

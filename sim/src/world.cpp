@@ -25,7 +25,13 @@ core::Result<std::shared_ptr<const World>> World::fromDescription(const core::Wo
                                                                   core::Stamp origin) {
     auto scene = loadNamedScene(d.scene);
     if (!scene.isOk()) return scene.status();
-    const auto& walk = scene.value()->walk;
+    WalkPath walk = scene.value()->walk;
+    if (!d.waypoints.empty()) {  // the rig file scripts its own path through the scene
+        walk.waypoints.clear();
+        for (size_t i = 0; i + 1 < d.waypoints.size(); i += 2)
+            walk.waypoints.emplace_back(d.waypoints[i], d.waypoints[i + 1]);
+        walk.loop = d.loop;
+    }
     std::unique_ptr<Trajectory> trajectory;
     const Eigen::Vector3d start(walk.waypoints[0].x(), walk.waypoints[0].y(), walk.heightM);
     if (d.trajectory == "still" || d.speedMps == 0) {
@@ -36,6 +42,8 @@ core::Result<std::shared_ptr<const World>> World::fromDescription(const core::Wo
         for (const auto& w : walk.waypoints) centre += w;
         centre /= static_cast<double>(walk.waypoints.size());
         trajectory = makeCircleWalk({centre.x(), centre.y(), walk.heightM}, 1.5, d.speedMps);
+    } else if (d.trajectory == "waypoints") {
+        trajectory = makeScriptedPath(walk, d.speedMps);
     } else {
         trajectory = makeHandheldWalk(walk, d.speedMps, d.seed);
     }

@@ -1,10 +1,11 @@
 // Scenes: every shipped scene loads and has what its description promises; bad scene files
 // are refused with the file, line and key.
+#include "livgm/sim/scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "livgm/sim/scene.hpp"
 #include "livgm/sim/world.hpp"
 
 namespace livgm::sim {
@@ -38,7 +39,8 @@ TEST(Scenes, RoomIsAboutSixByEightWithGlassAndAMesh) {
     EXPECT_NEAR(box.sizes().x(), 6, 0.01);
     EXPECT_NEAR(box.sizes().y(), 8, 0.01);
     bool glass = false, glossy = false;
-    for (const auto& m : room->materials) glass |= m.kind == MaterialKind::Glass, glossy |= m.kind == MaterialKind::Glossy;
+    for (const auto& m : room->materials)
+        glass |= m.kind == MaterialKind::Glass, glossy |= m.kind == MaterialKind::Glossy;
     EXPECT_TRUE(glass && glossy);
     // Looking along +y from the desk area at table height, the glass partition is in front.
     const auto hit = room->intersect({1.0, 3.5, 1.2}, {0, 1, 0}, 100);
@@ -76,7 +78,8 @@ TEST(Scenes, LidarPassesThroughTransparentGlassCamerasSeeIt) {
 TEST(Scenes, MistakesNameTheFileLineAndKey) {
     const std::string base =
         "scene: t\nmaterials:\n  - {name: a, colour: [0.5, 0.5, 0.5]}\nshapes:\n"
-        "  - {type: sphere, centre: [0, 0, 1], radius: 1, material: a}\nwalk: {waypoints: [0, 0, 1, 1]}\n";
+        "  - {type: sphere, centre: [0, 0, 1], radius: 1, material: a}\nwalk: {waypoints: [0, 0, "
+        "1, 1]}\n";
     auto r = loadScene(writeTemp("ok.yaml", base));
     EXPECT_TRUE(r.isOk()) << r.status().message();
 
@@ -84,14 +87,17 @@ TEST(Scenes, MistakesNameTheFileLineAndKey) {
     bad.replace(bad.find("material: a}"), 12, "material: b}");
     r = loadScene(writeTemp("unknown.yaml", bad));
     ASSERT_FALSE(r.isOk());
-    EXPECT_NE(r.status().message().find("unknown.yaml:5: shapes[0].material: no material named 'b'"), std::string::npos)
+    EXPECT_NE(
+        r.status().message().find("unknown.yaml:5: shapes[0].material: no material named 'b'"),
+        std::string::npos)
         << r.status().message();
 
     bad = base;
     bad.replace(bad.find("radius: 1"), 9, "radios: 1");
     r = loadScene(writeTemp("typo.yaml", bad));
     ASSERT_FALSE(r.isOk());
-    EXPECT_NE(r.status().message().find("shapes[0].radius: required value is missing"), std::string::npos)
+    EXPECT_NE(r.status().message().find("shapes[0].radius: required value is missing"),
+              std::string::npos)
         << r.status().message();
 
     bad = base + "  - {type: mesh, file: missing.ply, material: a}\n";
@@ -99,12 +105,15 @@ TEST(Scenes, MistakesNameTheFileLineAndKey) {
     bad.insert(bad.find("walk:"), "  - {type: mesh, file: missing.ply, material: a}\n");
     r = loadScene(writeTemp("mesh.yaml", bad));
     ASSERT_FALSE(r.isOk());
-    EXPECT_NE(r.status().message().find("missing.ply: cannot open the mesh file"), std::string::npos)
+    EXPECT_NE(r.status().message().find("missing.ply: cannot open the mesh file"),
+              std::string::npos)
         << r.status().message();
 
     const auto unknown = loadNamedScene("atlantis");
     ASSERT_FALSE(unknown.isOk());
-    EXPECT_NE(unknown.status().message().find("the scenes are: box_room, corridor, courtyard, room"), std::string::npos)
+    EXPECT_NE(
+        unknown.status().message().find("the scenes are: box_room, corridor, courtyard, room"),
+        std::string::npos)
         << unknown.status().message();
 }
 

@@ -16,8 +16,11 @@ TEST_P(HandheldWalkIn, WalksAtAPersonsPaceAfterOneSecondStill) {
     auto world = World::fromDescription(d, core::Stamp::fromSeconds(100));
     ASSERT_TRUE(world.isOk()) << world.status().message();
     const auto& w = *world.value();
-    const auto at = [&](double t) { return w.origin() + core::Duration(static_cast<int64_t>(t * 1e9)); };
-    EXPECT_LT((w.poseAt(at(0.9)).position - w.poseAt(at(0)).position).norm(), 1e-9);  // still at first
+    const auto at = [&](double t) {
+        return w.origin() + core::Duration(static_cast<int64_t>(t * 1e9));
+    };
+    EXPECT_LT((w.poseAt(at(0.9)).position - w.poseAt(at(0)).position).norm(),
+              1e-9);  // still at first
     double maxAcceleration = 0, maxRate = 0;
     for (double t = 4; t < 40; t += 0.05) {
         const auto [v, a] = w.velocityAndAccelerationAt(at(t));
@@ -36,7 +39,27 @@ TEST_P(HandheldWalkIn, WalksAtAPersonsPaceAfterOneSecondStill) {
     EXPECT_LT(maxRate, 2.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, HandheldWalkIn, ::testing::Values("room", "courtyard", "box_room"));
+INSTANTIATE_TEST_SUITE_P(Scenes, HandheldWalkIn,
+                         ::testing::Values("room", "courtyard", "box_room"));
+
+TEST(ScriptedPath, FollowsTheRigFilesWaypointsWithoutAGait) {
+    core::WorldDescription d;
+    d.scene = "corridor";
+    d.trajectory = "waypoints";
+    d.waypoints = {5, 1, 10, 1, 15, 1, 20, 1};
+    d.loop = false;
+    auto world = World::fromDescription(d, core::Stamp());
+    ASSERT_TRUE(world.isOk()) << world.status().message();
+    for (double t = 0; t < 30; t += 0.5) {
+        const auto pose = world.value()->poseAt(core::Stamp::fromSeconds(t));
+        EXPECT_NEAR(pose.position.y(), 1.0, 1e-9);  // straight down the corridor: no sway
+        EXPECT_NEAR(pose.position.z(), 1.4, 1e-9);  // and no bob
+        EXPECT_GE(pose.position.x(), 5 - 1e-9);
+        EXPECT_LE(pose.position.x(), 20 + 1e-9);
+    }
+    EXPECT_NEAR(world.value()->poseAt(core::Stamp::fromSeconds(60)).position.x(), 20,
+                1e-6);  // and stops at the end
+}
 
 TEST(HandheldWalk, TheSeedChangesTheGaitNotThePath) {
     core::WorldDescription d;

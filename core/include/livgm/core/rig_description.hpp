@@ -94,7 +94,9 @@ struct CameraDescription {
 // The analytic world of simulated rigs: a scene and the path the rig walks through it.
 struct WorldDescription {
     std::string scene = "box_room";          // a file sim/scenes/<scene>.yaml
-    std::string trajectory = "circle_walk";  // circle_walk | handheld_walk | still
+    std::string trajectory = "circle_walk";  // circle_walk | handheld_walk | waypoints | still
+    std::vector<double> waypoints;  // x1 y1 x2 y2 ...: replaces the scene's walk when given
+    bool loop = true;
     double speedMps = 1.0;
     uint64_t seed = 1;
 };

@@ -31,5 +31,8 @@ std::unique_ptr<Trajectory> makeCircleWalk(const Eigen::Vector3d& centre, double
 // waypoints (so keep them about evenly spaced). The gait
 // (bob, sway, pitch, roll, a slow look around) takes its phases from `seed`.
 std::unique_ptr<Trajectory> makeHandheldWalk(const WalkPath& path, double speedMps, uint64_t seed);
+// The same path without the gait: a scripted, smooth motion through the waypoints (a cart, a
+// test), heading along the path.
+std::unique_ptr<Trajectory> makeScriptedPath(const WalkPath& path, double speedMps);
 
 }  // namespace livgm::sim
