@@ -25,8 +25,8 @@ TEST_P(HandheldWalkIn, WalksAtAPersonsPaceAfterOneSecondStill) {
     for (double t = 4; t < 40; t += 0.05) {
         const auto [v, a] = w.velocityAndAccelerationAt(at(t));
         const double speed = v.head<2>().norm();
-        EXPECT_GE(speed, 0.4) << GetParam() << " at " << t;
-        EXPECT_LE(speed, 1.6) << GetParam() << " at " << t;
+        EXPECT_GE(speed, 0.5) << GetParam() << " at " << t;
+        EXPECT_LE(speed, 1.5) << GetParam() << " at " << t;
         maxAcceleration = std::max(maxAcceleration, a.norm());
         maxRate = std::max(maxRate, w.motionAt(at(t)).angularVelocity.norm());
         // The walk stays inside the scene.
