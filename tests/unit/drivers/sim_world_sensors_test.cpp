@@ -40,6 +40,18 @@ std::vector<std::shared_ptr<const Payload>> produce(PeriodicDevice& device, core
     return out;
 }
 
+// A small pinhole camera without distortion, looking along the body's x axis.
+core::CameraDescription smallCamera(uint32_t width, uint32_t height, double focal,
+                                    const std::string& encoding) {
+    core::CameraDescription d;
+    d.name = "camera";
+    d.width = width, d.height = height;
+    d.intrinsics = {focal, focal, width / 2.0, height / 2.0};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.encoding = encoding;
+    return d;
+}
+
 Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {
     const double angle = w.norm();
     if (angle < 1e-12) return Eigen::Matrix3d::Identity();
@@ -135,12 +147,7 @@ TEST(SensorClocks, ADeviceClockOffsetDelaysWhatItStamps) {
 
 TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
     const auto world = walkIn("room");
-    core::CameraDescription d;
-    d.name = "camera";
-    d.width = 160, d.height = 128;
-    d.intrinsics = {100, 100, 80, 64};
-    d.distortion = {0, 0, 0, 0, 0};
-    d.encoding = "mono8";
+    auto d = smallCamera(160, 128, 100, "mono8");
     SimCamera global(d, world);
     d.shutter = "rolling";
     d.lineTimeUs = 200;  // 26 ms top to bottom: a visible skew while walking
@@ -161,12 +168,7 @@ TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
 
 TEST(SimCameraInTheWorld, ALongExposureBlursTheImageWhileWalking) {
     const auto world = walkIn("room");
-    core::CameraDescription d;
-    d.name = "camera";
-    d.width = 160, d.height = 128;
-    d.intrinsics = {100, 100, 80, 64};
-    d.distortion = {0, 0, 0, 0, 0};
-    d.encoding = "mono8";
+    auto d = smallCamera(160, 128, 100, "mono8");
     d.exposureUs = 10;
     SimCamera sharp(d, world);
     d.exposureUs = 40000;
@@ -182,12 +184,7 @@ TEST(SimCameraInTheWorld, ALongExposureBlursTheImageWhileWalking) {
 
 TEST(SimCameraInTheWorld, AnL515LikeDepthCameraMeasuresMillimetresUpToItsRange) {
     const auto world = walkIn("corridor");
-    core::CameraDescription d;
-    d.name = "l515_depth";
-    d.width = 256, d.height = 192;  // the L515's 1024 x 768, scaled down for the test
-    d.intrinsics = {180, 180, 128, 96};
-    d.distortion = {0, 0, 0, 0, 0};
-    d.encoding = "16UC1";
+    auto d = smallCamera(256, 192, 180, "16UC1");
     d.maxRangeM = 9;
     SimCamera camera(d, world);
     const core::Stamp t = world->origin() + std::chrono::seconds(6);
@@ -219,12 +216,7 @@ TEST(SimCameraInTheWorld, AnL515LikeDepthCameraMeasuresMillimetresUpToItsRange) 
 
 TEST(SimCameraInTheWorld, GroundTruthPointsProjectOntoTheirTexture) {
     const auto world = walkIn("room");
-    core::CameraDescription d;
-    d.name = "camera";
-    d.width = 320, d.height = 256;
-    d.intrinsics = {200, 200, 160, 128};
-    d.distortion = {0, 0, 0, 0, 0};
-    d.encoding = "rgb8";
+    auto d = smallCamera(320, 256, 200, "rgb8");
     SimCamera camera(d, world);
     const core::Stamp t = world->origin() + std::chrono::seconds(8);
     const auto frames = produce<core::Image>(camera, t, 1);
