@@ -3,6 +3,7 @@ configure_file(livgm/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm/
 add_executable(livgm
     livgm/main.cpp
     livgm/log_info_command.cpp
+    livgm/log_recover_command.cpp
     livgm/record_command.cpp
     livgm/png_file.cpp
     livgm/sim_avia_command.cpp

@@ -3,6 +3,7 @@
 add_library(livgm_recorder STATIC
     src/cdr_reader.cpp
     src/compression.cpp
+    src/log_recovery.cpp
     src/log_summary.cpp
     src/log_writer.cpp
     src/mcap_reader.cpp

@@ -31,6 +31,9 @@ set_tests_properties(interop_mcap_zstd interop_mcap_lz4 interop_mcap_none PROPER
 add_test(NAME livox_faults_end_to_end
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/livox_faults.sh $<TARGET_FILE:livgm>
             ${CMAKE_CURRENT_BINARY_DIR}/work/livox_faults)
+add_test(NAME log_recover_cut_files
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/log_recover_test.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/log_recover)
 add_test(NAME interop_cdr_golden_oracle
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/make_cdr_golden.mjs --check
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/recorder/golden)

@@ -12,6 +12,7 @@ using Command = std::function<int()>;
 
 Command addRecordCommand(CLI::App& app);
 Command addLogInfoCommand(CLI::App& log);
+Command addLogRecoverCommand(CLI::App& app);
 Command addSimAviaCommand(CLI::App& app);
 Command addSimWorldCommand(CLI::App& app);
 Command addSimExportCommand(CLI::App& app);

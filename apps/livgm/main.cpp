@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     log->require_subcommand(1);
     auto* info = log->add_subcommand("info", "Summarise an MCAP log: topics, rates, gaps, health");
     commands[info] = livgm::apps::addLogInfoCommand(*info);
+    auto* recover = log->add_subcommand("recover", "Rewrite a damaged log as a valid, indexed MCAP");
+    commands[recover] = livgm::apps::addLogRecoverCommand(*recover);
 
     auto* sim = app.add_subcommand("sim", "Simulated devices and worlds");
     sim->require_subcommand(1);

@@ -2,6 +2,9 @@
 // happened, and never crash the reader.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "livgm/recorder/log_recovery.hpp"
 #include "test_log.hpp"
 
 namespace livgm::recorder {
@@ -70,6 +73,42 @@ TEST_P(McapCorruption, AFlippedByteInAChunkIsReportedAsCorrupt) {
 
 INSTANTIATE_TEST_SUITE_P(AllCompressions, McapCorruption,
                          ::testing::Values(Compression::None, Compression::Zstd, Compression::Lz4));
+
+TEST(LogRecovery, KeepsEveryMessageOfEveryCompleteChunk) {
+    const std::string path = tempPath("full.mcap");
+    const auto written = writeTestLog(path, Compression::Zstd, 600, 8 * 1024);
+    auto bytes = readFile(path);
+    bytes.resize(bytes.size() * 2 / 3);
+    const std::string cut = tempPath("cut.mcap");
+    writeFile(cut, bytes);
+    const auto readable = readBack(cut);
+    ASSERT_EQ(readable.report.health, FileHealth::Truncated);
+
+    const std::string out = tempPath("recovered.mcap");
+    const auto report = recoverLog(cut, out);
+    ASSERT_TRUE(report.isOk()) << report.status().message();
+    EXPECT_TRUE(report->written);
+    EXPECT_EQ(report->messages, readable.messages.size());
+    const auto back = readBack(out);
+    EXPECT_EQ(back.report.health, FileHealth::Complete) << back.report.detail;
+    ASSERT_TRUE(back.report.statistics.has_value());
+    EXPECT_EQ(back.report.statistics->messageCount, readable.messages.size());
+    ASSERT_EQ(back.messages.size(), readable.messages.size());
+    for (size_t i = 0; i < back.messages.size(); ++i) {
+        EXPECT_EQ(back.messages[i].sequence, written[i].sequence);
+        EXPECT_EQ(back.messages[i].logTime, written[i].logTime);
+        ASSERT_EQ(back.messages[i].data, written[i].data);
+    }
+    EXPECT_EQ(back.channels.size(), 3u);
+    EXPECT_EQ(back.channels[0].metadata.at("k"), "v");
+
+    // An intact file is left alone; the output is not written.
+    const std::string untouched = tempPath("untouched.mcap");
+    const auto intact = recoverLog(path, untouched);
+    ASSERT_TRUE(intact.isOk());
+    EXPECT_FALSE(intact->written);
+    EXPECT_FALSE(std::filesystem::exists(untouched));
+}
 
 TEST(McapDamage, EmptyAndForeignFilesAreNotMcap) {
     const std::string empty = tempPath("empty.mcap");
