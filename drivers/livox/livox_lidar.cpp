@@ -62,7 +62,8 @@ void LivoxLidar::updateStatus(F&& change) {
 }
 
 Status LivoxLidar::configure(core::Bus& bus) {
-    if (state_ == DeviceState::Running) return Status(StatusCode::Internal, name() + ": configure while running");
+    if (state_ == DeviceState::Running)
+        return Status(StatusCode::Internal, name() + ": configure while running");
     bus_ = &bus;
     auto listener = DiscoveryListener::forPort(description_.livox.discoveryPort);
     if (!listener.isOk()) {
@@ -94,12 +95,15 @@ Status LivoxLidar::configure(core::Bus& bus) {
 }
 
 Status LivoxLidar::start() {
-    if (state_ != DeviceState::Configured) return Status(StatusCode::Internal, name() + ": start needs configure");
+    if (state_ != DeviceState::Configured)
+        return Status(StatusCode::Internal, name() + ": start needs configure");
     stopRequested_ = false;
     state_ = DeviceState::Running;
     if (description_.livox.broadcastCode.empty()) {
-        spdlog::info("{}: no broadcast_code configured: connecting to the first Livox device heard on port {}",
-                     name(), description_.livox.discoveryPort);
+        spdlog::info(
+            "{}: no broadcast_code configured: connecting to the first Livox device heard on port "
+            "{}",
+            name(), description_.livox.discoveryPort);
     }
     thread_ = std::thread([this] { run(); });
     return Status::ok();
@@ -118,13 +122,16 @@ void LivoxLidar::connect(const Broadcast& broadcast, const net::Endpoint& from) 
                      broadcast.broadcastCode, broadcast.deviceType);
     }
     std::optional<uint32_t> hostIp;
-    if (!description_.livox.hostIp.empty()) hostIp = net::parseIpv4(description_.livox.hostIp);
-    else hostIp = net::localAddressFacing(from.address);
+    if (!description_.livox.hostIp.empty())
+        hostIp = net::parseIpv4(description_.livox.hostIp);
+    else
+        hostIp = net::localAddressFacing(from.address);
     if (!hostIp) {
         setError("no local address in the subnet of " + net::formatIpv4(from.address));
-        spdlog::error("{}: heard {} at {}, but no interface of this machine is in its subnet; give the "
-                      "interface an address there or set host_ip in the rig file",
-                      name(), broadcast.broadcastCode, net::formatIpv4(from.address));
+        spdlog::error(
+            "{}: heard {} at {}, but no interface of this machine is in its subnet; give the "
+            "interface an address there or set host_ip in the rig file",
+            name(), broadcast.broadcastCode, net::formatIpv4(from.address));
         return;
     }
     device_ = from;
@@ -132,10 +139,11 @@ void LivoxLidar::connect(const Broadcast& broadcast, const net::Endpoint& from) 
     link_ = Link::Handshaking;
     Handshake h;
     for (int i = 0; i < 4; ++i) h.hostIp[i] = static_cast<uint8_t>(*hostIp >> (24 - 8 * i));
-    h.dataPort = h.imuPort = dataSocket_.local().port;  // IMU and points share a port, as with the SDK
+    h.dataPort = h.imuPort =
+        dataSocket_.local().port;  // IMU and points share a port, as with the SDK
     h.commandPort = commandSocket_.local().port;
-    spdlog::info("{}: handshake with {} at {} (host {}, data port {})", name(), deviceCode_, from.toString(),
-                 net::formatIpv4(*hostIp), h.dataPort);
+    spdlog::info("{}: handshake with {} at {} (host {}, data port {})", name(), deviceCode_,
+                 from.toString(), net::formatIpv4(*hostIp), h.dataPort);
     updateStatus([&](core::LidarStatus& s) { s.device = deviceCode_; });
     // The vendor SDK sends the handshake as an ACK frame; real firmware accepts that.
     commands_->send(
@@ -166,36 +174,43 @@ void LivoxLidar::bringUp(size_t step) {
         {0, general::kDeviceInfo, {}, "device info"},
         {0, general::kCoordinateSystem, {0}, "Cartesian coordinates"},
         {1, lidar::kSetReturnMode, {returnModeCode(description_.livox.returnMode)}, "return mode"},
-        {1, lidar::kSetImuRate, {static_cast<uint8_t>(description_.livox.imu ? 1 : 0)}, "IMU push rate"},
+        {1,
+         lidar::kSetImuRate,
+         {static_cast<uint8_t>(description_.livox.imu ? 1 : 0)},
+         "IMU push rate"},
     };
     if (step == steps.size()) {
         link_ = Link::WaitingNormal;
         return;
     }
     const Step& s = steps[step];
-    commands_->send(device_, s.set, s.id, s.payload, [this, step, what = s.what](const std::optional<ControlFrame>& ack) {
-        if (!ack) return lose(std::string("did not answer the ") + what + " command");
-        if (ack->payload.empty() || ack->payload[0] != 0) {
-            spdlog::warn("{}: {} refused the {} command (code {})", name(), deviceCode_, what,
-                         ack->payload.empty() ? -1 : ack->payload[0]);
-        } else if (step == 0 && ack->payload.size() >= 5) {
-            spdlog::info("{}: {} firmware {}.{}.{}.{}", name(), deviceCode_, ack->payload[1], ack->payload[2],
-                         ack->payload[3], ack->payload[4]);
-        }
-        bringUp(step + 1);
-    });
+    commands_->send(
+        device_, s.set, s.id, s.payload,
+        [this, step, what = s.what](const std::optional<ControlFrame>& ack) {
+            if (!ack) return lose(std::string("did not answer the ") + what + " command");
+            if (ack->payload.empty() || ack->payload[0] != 0) {
+                spdlog::warn("{}: {} refused the {} command (code {})", name(), deviceCode_, what,
+                             ack->payload.empty() ? -1 : ack->payload[0]);
+            } else if (step == 0 && ack->payload.size() >= 5) {
+                spdlog::info("{}: {} firmware {}.{}.{}.{}", name(), deviceCode_, ack->payload[1],
+                             ack->payload[2], ack->payload[3], ack->payload[4]);
+            }
+            bringUp(step + 1);
+        });
 }
 
 void LivoxLidar::startSampling() {
     link_ = Link::Streaming;  // data may arrive before the ACK does
-    commands_->send(device_, 0, general::kSampling, {1}, [this](const std::optional<ControlFrame>& ack) {
-        if (!ack || ack->payload.empty() || ack->payload[0] != 0) {
-            lose(ack ? "refused to start sampling" : "did not answer the start-sampling command");
-            return;
-        }
-        streaming_ = true;
-        spdlog::info("{}: {} is sampling", name(), deviceCode_);
-    });
+    commands_->send(device_, 0, general::kSampling, {1},
+                    [this](const std::optional<ControlFrame>& ack) {
+                        if (!ack || ack->payload.empty() || ack->payload[0] != 0) {
+                            lose(ack ? "refused to start sampling"
+                                     : "did not answer the start-sampling command");
+                            return;
+                        }
+                        streaming_ = true;
+                        spdlog::info("{}: {} is sampling", name(), deviceCode_);
+                    });
 }
 
 void LivoxLidar::onHeartbeat(const std::optional<ControlFrame>& ack) {
@@ -223,7 +238,8 @@ void LivoxLidar::onHeartbeat(const std::optional<ControlFrame>& ack) {
 
 void LivoxLidar::lose(const std::string& why) {
     if (link_ == Link::Listening) return;
-    spdlog::warn("{}: {} {}; waiting for its next broadcast to reconnect", name(), deviceCode_, why);
+    spdlog::warn("{}: {} {}; waiting for its next broadcast to reconnect", name(), deviceCode_,
+                 why);
     setError(deviceCode_ + " " + why);
     if (auto scan = assembler_.flush()) {
         std::vector<std::shared_ptr<core::PointCloud>> scans{scan};
@@ -261,10 +277,12 @@ void LivoxLidar::onCommandDatagram(std::span<const uint8_t> datagram, const net:
         return;
     }
     if (frame.type == FrameType::Ack) {
-        if (!commands_->onAck(frame)) spdlog::debug("{}: ACK {} matches no command", name(), frame.sequence);
+        if (!commands_->onAck(frame))
+            spdlog::debug("{}: ACK {} matches no command", name(), frame.sequence);
     } else if (frame.type == FrameType::Message && frame.commandSet == 0 &&
                frame.commandId == general::kAbnormalStatus && frame.payload.size() >= 4) {
-        const uint32_t word = static_cast<uint32_t>(frame.payload[0]) | (static_cast<uint32_t>(frame.payload[1]) << 8) |
+        const uint32_t word = static_cast<uint32_t>(frame.payload[0]) |
+                              (static_cast<uint32_t>(frame.payload[1]) << 8) |
                               (static_cast<uint32_t>(frame.payload[2]) << 16) |
                               (static_cast<uint32_t>(frame.payload[3]) << 24);
         updateStatus([&](core::LidarStatus& s) { s.statusWord = word; });
@@ -273,7 +291,8 @@ void LivoxLidar::onCommandDatagram(std::span<const uint8_t> datagram, const net:
 
 void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from) {
     const core::Stamp received = core::rigNow();
-    const bool expecting = link_ == Link::Configuring || link_ == Link::WaitingNormal || link_ == Link::Streaming;
+    const bool expecting =
+        link_ == Link::Configuring || link_ == Link::WaitingNormal || link_ == Link::Streaming;
     if (!expecting || from.address != device_.address) {
         updateStatus([](core::LidarStatus& s) { ++s.strangerDatagrams; });
         return;
@@ -306,8 +325,10 @@ void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::En
         auto sample = std::make_shared<core::Imu>();
         sample->header = {stamp, received, description_.livox.imuFrameId};
         sample->angularVelocity = {imu.gyro[0], imu.gyro[1], imu.gyro[2]};
-        sample->linearAcceleration = {imu.accelG[0] * kGravity, imu.accelG[1] * kGravity, imu.accelG[2] * kGravity};
-        sample->angularVelocityCovariance[0] = sample->linearAccelerationCovariance[0] = -1;  // not provided
+        sample->linearAcceleration = {imu.accelG[0] * kGravity, imu.accelG[1] * kGravity,
+                                      imu.accelG[2] * kGravity};
+        sample->angularVelocityCovariance[0] = sample->linearAccelerationCovariance[0] =
+            -1;  // not provided
         {
             std::lock_guard lock(statusMutex_);
             ++imuSamples_;
@@ -355,7 +376,8 @@ void LivoxLidar::publishStatus(bool force) {
         const StatusWord w = StatusWord::decode(status_.statusWord);
         status_.temperature = w.temperature, status_.voltage = w.voltage, status_.motor = w.motor;
         status_.dirty = w.dirty, status_.firmwareError = w.firmwareError, status_.ppsOk = w.ppsOk;
-        status_.ptpOk = w.ptpOk, status_.fanWarning = w.fanWarning, status_.selfHeating = w.selfHeating;
+        status_.ptpOk = w.ptpOk, status_.fanWarning = w.fanWarning,
+        status_.selfHeating = w.selfHeating;
         status_.endOfLife = w.endOfLife, status_.timeSyncSource = static_cast<uint8_t>(w.timeSync);
         status_.systemStatus = w.system;
         status_.header.stamp = status_.header.receiveTime = core::rigNow();
@@ -367,30 +389,38 @@ void LivoxLidar::publishStatus(bool force) {
 void LivoxLidar::stopSampling() {
     if (link_ != Link::Streaming && link_ != Link::WaitingNormal) return;
     bool answered = false;
-    commands_->send(device_, 0, general::kSampling, {0}, [&](const std::optional<ControlFrame>& ack) {
-        answered = ack.has_value();
-    });
+    commands_->send(device_, 0, general::kSampling, {0},
+                    [&](const std::optional<ControlFrame>& ack) { answered = ack.has_value(); });
     // Wait for the ACK (or every retry) while still draining data, so nothing is dropped.
-    std::array<uint8_t, 2048> buffer;
     const auto deadline = Clock::now() + CommandChannel::kTimeout * CommandChannel::kTries;
     while (commands_->pendingCount() > 0 && Clock::now() < deadline) {
-        pollfd fds[2] = {{commandSocket_.fd(), POLLIN, 0}, {dataSocket_.fd(), POLLIN, 0}};
-        ::poll(fds, 2, 10);
-        net::Endpoint from;
-        while (auto n = commandSocket_.receive(buffer, from)) {
-            if (*n <= buffer.size()) onCommandDatagram(std::span(buffer).first(*n), from);
-        }
-        while (auto n = dataSocket_.receive(buffer, from)) {
-            if (*n <= buffer.size()) onDataDatagram(std::span(buffer).first(*n), from);
-        }
+        pumpSockets(10);
         commands_->poll(Clock::now());
     }
-    spdlog::info("{}: {} {}", name(), deviceCode_, answered ? "stopped sampling" : "did not confirm stop sampling");
+    spdlog::info("{}: {} {}", name(), deviceCode_,
+                 answered ? "stopped sampling" : "did not confirm stop sampling");
+}
+
+void LivoxLidar::pumpSockets(int timeoutMs) {
+    std::array<uint8_t, 2048> buffer;  // Avia datagrams are at most 1362 bytes
+    pollfd fds[2] = {{commandSocket_.fd(), POLLIN, 0}, {dataSocket_.fd(), POLLIN, 0}};
+    ::poll(fds, 2, timeoutMs);
+    net::Endpoint from;
+    for (auto* socket : {&commandSocket_, &dataSocket_}) {
+        while (auto n = socket->receive(buffer, from)) {
+            if (*n > buffer.size()) {  // larger than any Livox datagram: not one of ours
+                updateStatus([](core::LidarStatus& s) { ++s.malformedDatagrams; });
+                continue;
+            }
+            const auto datagram = std::span<const uint8_t>(buffer).first(*n);
+            socket == &commandSocket_ ? onCommandDatagram(datagram, from)
+                                      : onDataDatagram(datagram, from);
+        }
+    }
 }
 
 void LivoxLidar::run() {
     pthread_setname_np(pthread_self(), "livox-io");  // per-thread CPU shows in top -H and bench/
-    std::array<uint8_t, 2048> buffer;  // Avia datagrams are at most 1362 bytes
     while (!stopRequested_) {
         std::optional<std::pair<Broadcast, net::Endpoint>> heard;
         {
@@ -399,19 +429,7 @@ void LivoxLidar::run() {
         }
         if (heard && link_ == Link::Listening) connect(heard->first, heard->second);
 
-        pollfd fds[2] = {{commandSocket_.fd(), POLLIN, 0}, {dataSocket_.fd(), POLLIN, 0}};
-        ::poll(fds, 2, 20);
-        net::Endpoint from;
-        for (auto* socket : {&commandSocket_, &dataSocket_}) {
-            while (auto n = socket->receive(buffer, from)) {
-                if (*n > buffer.size()) {  // larger than any Livox datagram: not one of ours
-                    updateStatus([](core::LidarStatus& s) { ++s.malformedDatagrams; });
-                    continue;
-                }
-                const auto datagram = std::span<const uint8_t>(buffer).first(*n);
-                socket == &commandSocket_ ? onCommandDatagram(datagram, from) : onDataDatagram(datagram, from);
-            }
-        }
+        pumpSockets(20);
 
         const auto now = Clock::now();
         commands_->poll(now);
@@ -421,8 +439,9 @@ void LivoxLidar::run() {
             } else if (!heartbeatInFlight_ && now - lastHeartbeatSent_ >= kHeartbeatPeriod) {
                 lastHeartbeatSent_ = now;
                 heartbeatInFlight_ = true;
-                commands_->send(device_, 0, general::kHeartbeat, {},
-                                [this](const std::optional<ControlFrame>& ack) { onHeartbeat(ack); });
+                commands_->send(
+                    device_, 0, general::kHeartbeat, {},
+                    [this](const std::optional<ControlFrame>& ack) { onHeartbeat(ack); });
             }
         }
         publishStatus(false);

@@ -22,7 +22,7 @@
 namespace livgm::drivers::livox {
 
 class LivoxLidar final : public Device {
-public:
+  public:
     explicit LivoxLidar(const core::LidarDescription& description);
     ~LivoxLidar() override;
 
@@ -40,10 +40,12 @@ public:
     uint16_t commandPort() const { return commandSocket_.local().port; }
     uint16_t dataPort() const { return dataSocket_.local().port; }
 
-private:
+  private:
     enum class Link { Listening, Handshaking, Configuring, WaitingNormal, Streaming };
 
     void run();
+    // Waits up to `timeoutMs` for datagrams, then handles every one waiting on both sockets.
+    void pumpSockets(int timeoutMs);
     void connect(const Broadcast& broadcast, const net::Endpoint& from);
     void bringUp(size_t step);
     void onCommandDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from);
