@@ -13,6 +13,7 @@
 #include "livgm/core/rig_description.hpp"
 #include "livgm/recorder/mcap_reader.hpp"
 #include "livgm/recorder/ros2_encoding.hpp"
+#include "livgm/sim/world.hpp"
 #include "png_file.hpp"
 
 namespace livgm::apps {
@@ -95,15 +96,7 @@ int simExport(const std::string& session, const std::string& outDir, const std::
     poses << "# camera in the world: t x y z qx qy qz qw (t: seconds, rig time)\n";
     Eigen::Isometry3d bodyFromCamera = Eigen::Isometry3d::Identity();
     if (!rig->cameras.empty()) {
-        const auto& e = rig->cameras[0].extrinsic;
-        const double d = M_PI / 180;
-        bodyFromCamera.linear() =
-            (Eigen::AngleAxisd(e.rotationRpyDeg[2] * d, Eigen::Vector3d::UnitZ()) *
-             Eigen::AngleAxisd(e.rotationRpyDeg[1] * d, Eigen::Vector3d::UnitY()) *
-             Eigen::AngleAxisd(e.rotationRpyDeg[0] * d, Eigen::Vector3d::UnitX()))
-                .toRotationMatrix();
-        bodyFromCamera.translation() =
-            Eigen::Vector3d(e.translation[0], e.translation[1], e.translation[2]);
+        bodyFromCamera = sim::toIsometry(rig->cameras[0].extrinsic);
         const auto& k = rig->cameras[0].intrinsics;
         std::ofstream intrinsics(outDir + "/camera/intrinsics.txt");
         intrinsics << k[0] << " " << k[1] << " " << k[2] << " " << k[3];
