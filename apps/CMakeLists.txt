@@ -5,6 +5,8 @@ add_executable(livgm
     livgm/log_info_command.cpp
     livgm/log_recover_command.cpp
     livgm/record_command.cpp
+    livgm/record_status.cpp
+    livgm/rig_metadata.cpp
     livgm/png_file.cpp
     livgm/sim_avia_command.cpp
     livgm/sim_export_command.cpp

@@ -2,7 +2,7 @@
 add_library(livgm_core STATIC
     src/bus.cpp
     src/config_map.cpp
-    src/duration_text.cpp
+    src/unit_text.cpp
     src/json_writer.cpp
     src/messages.cpp
     src/rig_description.cpp

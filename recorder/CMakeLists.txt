@@ -8,9 +8,11 @@ add_library(livgm_recorder STATIC
     src/log_writer.cpp
     src/mcap_reader.cpp
     src/mcap_writer.cpp
+    src/posix_output_file.cpp
     src/recorder.cpp
     src/ros2_encoding.cpp
     src/ros2_schemas.cpp
+    src/service_notifier.cpp
     src/session.cpp
 )
 # Our own message definitions (msg/*.msg) become string constants, so the schema text stored in
@@ -22,4 +24,4 @@ target_sources(livgm_recorder PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/livg
 target_include_directories(livgm_recorder PUBLIC include PRIVATE src)
 target_link_libraries(livgm_recorder
     PUBLIC livgm_core
-    PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB spdlog::spdlog)
+    PRIVATE PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::SYSTEMD ZLIB::ZLIB spdlog::spdlog)

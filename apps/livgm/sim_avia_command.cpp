@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "livgm/core/duration_text.hpp"
+#include "livgm/core/unit_text.hpp"
 #include "livgm/drivers/simulated_avia.hpp"
 
 namespace livgm::apps {

@@ -9,8 +9,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "livgm/core/duration_text.hpp"
 #include "livgm/core/rig_description.hpp"
+#include "livgm/core/unit_text.hpp"
 #include "livgm/drivers/device_factory.hpp"
 #include "livgm/drivers/periodic_device.hpp"
 #include "livgm/recorder/log_writer.hpp"

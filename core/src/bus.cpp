@@ -3,10 +3,10 @@
 
 namespace livgm::core {
 
-std::shared_ptr<MessageQueue> Bus::subscribe(std::string name, size_t capacity) {
-    auto queue = std::make_shared<MessageQueue>(capacity);
+std::shared_ptr<MessageQueue> Bus::subscribe(std::string name, size_t capacity, size_t maxBytes) {
+    auto queue = std::make_shared<MessageQueue>(capacity, maxBytes, &payloadBytes);
     std::lock_guard lock(mutex_);
-    subscribers_.push_back({std::move(name), queue});
+    subscribers_.push_back({std::move(name), queue, {}});
     return queue;
 }
 
@@ -14,7 +14,9 @@ void Bus::publish(const Message& message) {
     // The lock only guards the subscriber list; tryPush never waits on a consumer.
     std::lock_guard lock(mutex_);
     ++published_;
-    for (auto& subscriber : subscribers_) subscriber.queue->tryPush(message);
+    for (auto& subscriber : subscribers_) {
+        if (!subscriber.queue->tryPush(message)) ++subscriber.droppedByTopic[message.topic];
+    }
 }
 
 void Bus::close() {
@@ -31,7 +33,8 @@ std::vector<SubscriberCounters> Bus::subscriberCounters() const {
     std::lock_guard lock(mutex_);
     std::vector<SubscriberCounters> counters;
     for (const auto& s : subscribers_) {
-        counters.push_back({s.name, s.queue->pushed(), s.queue->dropped()});
+        counters.push_back({s.name, s.queue->pushed(), s.queue->dropped(), s.droppedByTopic,
+                            s.queue->bytes(), s.queue->peakBytes(), s.queue->maxBytes()});
     }
     return counters;
 }

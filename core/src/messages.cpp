@@ -7,4 +7,18 @@ const Header& Message::header() const {
     return std::visit([](const auto& p) -> const Header& { return p->header; }, payload);
 }
 
+namespace {
+size_t dataBytes(const PointCloud& p) { return p.points.size() * sizeof(LidarPoint); }
+size_t dataBytes(const Image& p) { return p.data.size(); }
+size_t dataBytes(const CompressedImage& p) { return p.data.size(); }
+size_t dataBytes(const CameraInfo& p) { return p.d.size() * sizeof(double); }
+size_t dataBytes(const Imu&) { return 0; }
+size_t dataBytes(const LidarStatus& p) { return p.device.size(); }
+size_t dataBytes(const ScanInfo&) { return 0; }
+}  // namespace
+
+size_t payloadBytes(const Message& message) {
+    return std::visit([](const auto& p) { return sizeof(*p) + dataBytes(*p); }, message.payload);
+}
+
 }  // namespace livgm::core

@@ -57,6 +57,9 @@ core::Result<RecoveryReport> recoverLog(const std::string& input, const std::str
         }
         ++report.messages;
     };
+    callbacks.onMetadata = [&](const MetadataRecord& m) {
+        if (failure.isOk()) failure = writer.addMetadata(m);
+    };
     const ScanReport second = scanMcapFile(input, callbacks);
     if (!failure.isOk()) return failure;
     if (auto s = writer.close(); !s.isOk()) return s;

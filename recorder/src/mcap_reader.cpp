@@ -107,8 +107,15 @@ class Scanner {
             }
             case Opcode::Chunk:
                 return chunk(r, at);
+            case Opcode::Metadata: {
+                MetadataRecord m;
+                m.name = r.string();
+                m.metadata = r.stringMap();
+                if (r.ok() && cb_.onMetadata) cb_.onMetadata(m);
+                break;
+            }
             default:
-                break;  // indexes, attachments, metadata: not needed for a linear read
+                break;  // indexes and attachments: not needed for a linear read
         }
         if (!r.ok()) {
             return corrupt(at,

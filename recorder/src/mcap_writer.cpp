@@ -1,12 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/recorder/mcap_writer.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include "byte_io.hpp"
 #include "compression.hpp"
 #include "crc32.hpp"
@@ -62,6 +56,23 @@ std::vector<uint8_t> statisticsContent(const StatisticsRecord& s) {
     return c;
 }
 
+std::vector<uint8_t> metadataContent(const MetadataRecord& m) {
+    std::vector<uint8_t> c;
+    ByteWriter w(c);
+    w.string(m.name);
+    w.stringMap(m.metadata);
+    return c;
+}
+
+std::vector<uint8_t> metadataIndexContent(const MetadataIndexRecord& mi) {
+    std::vector<uint8_t> c;
+    ByteWriter w(c);
+    w.put<uint64_t>(mi.offset);
+    w.put<uint64_t>(mi.length);
+    w.string(mi.name);
+    return c;
+}
+
 std::vector<uint8_t> chunkIndexContent(const ChunkIndexRecord& ci) {
     std::vector<uint8_t> c;
     ByteWriter w(c);
@@ -79,20 +90,38 @@ std::vector<uint8_t> chunkIndexContent(const ChunkIndexRecord& ci) {
 
 }  // namespace
 
-McapWriter::~McapWriter() {
-    // A writer dropped without close() leaves what a crash would: a readable, truncated file.
-    if (fd_ >= 0) ::close(fd_);
+const char* toString(SyncPolicy policy) {
+    switch (policy) {
+        case SyncPolicy::EveryChunk:
+            return "chunk";
+        case SyncPolicy::OnClose:
+            return "close";
+        case SyncPolicy::Never:
+            return "never";
+    }
+    return "?";
 }
 
-Status McapWriter::open(const std::string& path, const McapWriterOptions& options) {
-    if (fd_ >= 0) return Status(StatusCode::Internal, "McapWriter::open called twice");
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd_ < 0) {
-        return Status(StatusCode::IoError,
-                      "cannot create " + path + ": " + std::strerror(errno) +
-                          (errno == EEXIST ? " (it exists; pick another --out)" : ""));
+bool syncPolicyFromName(const std::string& name, SyncPolicy& out) {
+    for (SyncPolicy p : {SyncPolicy::EveryChunk, SyncPolicy::OnClose, SyncPolicy::Never}) {
+        if (name == toString(p)) return out = p, true;
     }
-    path_ = path;
+    return false;
+}
+
+// A writer dropped without close() leaves what a crash would: a readable, truncated file.
+McapWriter::~McapWriter() = default;
+
+Status McapWriter::open(const std::string& path, const McapWriterOptions& options) {
+    if (file_) return Status(StatusCode::Internal, "McapWriter::open called twice");
+    auto file = createPosixFile(path);
+    if (!file.isOk()) return file.status();
+    return open(std::move(file).value(), options);
+}
+
+Status McapWriter::open(std::unique_ptr<OutputFile> file, const McapWriterOptions& options) {
+    if (file_) return Status(StatusCode::Internal, "McapWriter::open called twice");
+    file_ = std::move(file);
     options_ = options;
     if (auto s = writeBytes(kMcapMagic); !s.isOk()) return s;
     std::vector<uint8_t> header;
@@ -102,18 +131,15 @@ Status McapWriter::open(const std::string& path, const McapWriterOptions& option
     return writeRecord(Opcode::Header, header);
 }
 
+// All or nothing: a write that fails part-way (disk full) is cut back off the file, so the file
+// still ends on a record boundary and close() can finish it with what was written before.
 Status McapWriter::writeBytes(std::span<const uint8_t> bytes) {
-    while (!bytes.empty()) {
-        const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            return Status(StatusCode::IoError,
-                          "writing " + path_ + " failed: " + std::strerror(errno));
-        }
-        crc_ = crc32Update(crc_, bytes.first(static_cast<size_t>(n)));
-        offset_ += static_cast<uint64_t>(n);
-        bytes = bytes.subspan(static_cast<size_t>(n));
+    if (Status s = file_->write(bytes); !s.isOk()) {
+        (void)file_->truncate(offset_);
+        return s;
     }
+    crc_ = crc32Update(crc_, bytes);
+    offset_ += bytes.size();
     return Status::ok();
 }
 
@@ -126,7 +152,7 @@ Status McapWriter::writeRecord(Opcode opcode, std::span<const uint8_t> content) 
 
 Result<uint16_t> McapWriter::addSchema(const std::string& name, const std::string& encoding,
                                        const std::string& data) {
-    if (fd_ < 0) return Status(StatusCode::Internal, "McapWriter::addSchema before open");
+    if (!file_) return Status(StatusCode::Internal, "McapWriter::addSchema before open");
     SchemaRecord schema{static_cast<uint16_t>(schemas_.size() + 1), name, encoding, data};
     if (auto s = writeRecord(Opcode::Schema, schemaContent(schema)); !s.isOk()) return s;
     schemas_.push_back(schema);
@@ -136,7 +162,7 @@ Result<uint16_t> McapWriter::addSchema(const std::string& name, const std::strin
 Result<uint16_t> McapWriter::addChannel(const std::string& topic, uint16_t schemaId,
                                         const std::string& messageEncoding,
                                         const std::map<std::string, std::string>& metadata) {
-    if (fd_ < 0) return Status(StatusCode::Internal, "McapWriter::addChannel before open");
+    if (!file_) return Status(StatusCode::Internal, "McapWriter::addChannel before open");
     if (channels_.size() >= 65535)
         return Status(StatusCode::InvalidInput, "more than 65535 channels");
     ChannelRecord channel{static_cast<uint16_t>(channels_.size() + 1), schemaId, topic,
@@ -147,12 +173,26 @@ Result<uint16_t> McapWriter::addChannel(const std::string& topic, uint16_t schem
     return channel.id;
 }
 
+Status McapWriter::addMetadata(const MetadataRecord& metadata) {
+    if (!file_) return Status(StatusCode::Internal, "McapWriter::addMetadata before open");
+    const uint64_t at = offset_;
+    if (auto s = writeRecord(Opcode::Metadata, metadataContent(metadata)); !s.isOk()) return s;
+    metadataIndexes_.push_back({at, offset_ - at, metadata.name});
+    ++statistics_.metadataCount;
+    return Status::ok();
+}
+
 Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
                          uint64_t publishTime, std::span<const uint8_t> data) {
-    if (fd_ < 0) return Status(StatusCode::Internal, "McapWriter::write on a closed writer");
+    if (!file_) return Status(StatusCode::Internal, "McapWriter::write on a closed writer");
     if (channelId == 0 || channelId > channels_.size()) {
         return Status(StatusCode::Internal,
                       "write to unknown channel " + std::to_string(channelId));
+    }
+    // A full chunk goes out before the message joins a new one: write() either accepts the
+    // message or leaves everything as it was.
+    if (chunk_.size() >= options_.chunkSize) {
+        if (auto s = flushChunk(); !s.isOk()) return s;
     }
     if (chunkMessageIndex_.empty()) chunkStart_ = logTime, chunkEnd_ = logTime;
     chunkStart_ = std::min(chunkStart_, logTime);
@@ -168,15 +208,7 @@ Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime
     w.put<uint64_t>(publishTime);
     w.bytes(data);
 
-    if (statistics_.messageCount == 0) {
-        statistics_.messageStartTime = logTime, statistics_.messageEndTime = logTime;
-    }
-    statistics_.messageStartTime = std::min(statistics_.messageStartTime, logTime);
-    statistics_.messageEndTime = std::max(statistics_.messageEndTime, logTime);
-    ++statistics_.messageCount;
-    ++statistics_.channelMessageCounts[channelId];
-
-    if (chunk_.size() >= options_.chunkSize) return flushChunk();
+    ++chunkMessages_;
     return Status::ok();
 }
 
@@ -219,21 +251,41 @@ Status McapWriter::flushChunk() {
     }
     index.messageIndexLength = out.size() - index.chunkLength;
     if (auto s = writeBytes(out); !s.isOk()) return s;
+    if (options_.sync == SyncPolicy::EveryChunk) {
+        if (auto s = file_->sync(); !s.isOk()) return s;
+    }
 
+    // The statistics count what is on disk, so a chunk lost to a full disk is not in them.
+    if (statistics_.messageCount == 0) {
+        statistics_.messageStartTime = chunkStart_, statistics_.messageEndTime = chunkEnd_;
+    }
+    statistics_.messageStartTime = std::min(statistics_.messageStartTime, chunkStart_);
+    statistics_.messageEndTime = std::max(statistics_.messageEndTime, chunkEnd_);
+    statistics_.messageCount += chunkMessages_;
+    for (const auto& [channelId, entries] : chunkMessageIndex_) {
+        statistics_.channelMessageCounts[channelId] += entries.size();
+    }
     chunkIndexes_.push_back(std::move(index));
     ++statistics_.chunkCount;
     chunk_.clear();
     chunkMessageIndex_.clear();
+    chunkMessages_ = 0;
     return Status::ok();
 }
 
 Status McapWriter::close() {
-    if (fd_ < 0) return Status::ok();
-    if (auto s = flushChunk(); !s.isOk()) return s;
+    if (!file_) return Status::ok();
+    // A chunk that cannot be written (disk full) is given up so that what is already on disk
+    // still gets its summary: the file stays valid and indexed.
+    Status lastChunk = flushChunk();
+    lostMessages_ += chunkMessages_;
+    chunk_.clear();
+    chunkMessageIndex_.clear();
+    chunkMessages_ = 0;
 
     std::vector<uint8_t> dataEnd;
     ByteWriter(dataEnd).put<uint32_t>(crc_);
-    if (auto s = writeRecord(Opcode::DataEnd, dataEnd); !s.isOk()) return s;
+    if (auto s = writeRecord(Opcode::DataEnd, dataEnd); !s.isOk()) return finishFile(s);
 
     // Summary: records grouped by opcode, each group located by a Summary Offset record.
     const uint64_t summaryStart = offset_;
@@ -251,6 +303,7 @@ Status McapWriter::close() {
     group(Opcode::Channel, channels_, channelContent);
     group(Opcode::Statistics, std::vector<StatisticsRecord>{statistics_}, statisticsContent);
     group(Opcode::ChunkIndex, chunkIndexes_, chunkIndexContent);
+    group(Opcode::MetadataIndex, metadataIndexes_, metadataIndexContent);
 
     const uint64_t summaryOffsetStart = summaryStart + summary.size();
     for (const auto& [opcode, start, length] : groups) {
@@ -275,14 +328,16 @@ Status McapWriter::close() {
     summary.insert(summary.end(), footer.begin(), footer.end());
 
     Status s = writeBytes(summary);
-    if (s.isOk() && ::fsync(fd_) != 0) {
-        s = Status(StatusCode::IoError, "fsync of " + path_ + " failed: " + std::strerror(errno));
+    return finishFile(lastChunk.isOk() ? s : lastChunk);
+}
+
+Status McapWriter::finishFile(Status status) {
+    if (options_.sync != SyncPolicy::Never) {
+        if (Status s = file_->sync(); !s.isOk() && status.isOk()) status = s;
     }
-    if (::close(fd_) != 0 && s.isOk()) {
-        s = Status(StatusCode::IoError, "closing " + path_ + " failed: " + std::strerror(errno));
-    }
-    fd_ = -1;
-    return s;
+    if (Status s = file_->close(); !s.isOk() && status.isOk()) status = s;
+    file_.reset();
+    return status;
 }
 
 }  // namespace livgm::recorder

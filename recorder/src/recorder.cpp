@@ -3,22 +3,63 @@
 
 #include <pthread.h>
 #include <spdlog/spdlog.h>
+#include <sys/statvfs.h>
 
+#include <cerrno>
+#include <cstring>
+
+#include "livgm/recorder/session.hpp"
 
 namespace livgm::recorder {
 
 using core::Result;
 using core::Status;
 
+namespace {
+
+int64_t steadyNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+std::string megabytes(uint64_t bytes) { return std::to_string(bytes / 1'000'000) + " MB"; }
+
+// How often the free space is looked at: statvfs is cheap, but not per message.
+constexpr auto kSpaceCheckPeriod = std::chrono::milliseconds(200);
+
+}  // namespace
+
+Result<uint64_t> freeDiskBytes(const std::string& directory) {
+    struct statvfs st {};
+    if (::statvfs(directory.c_str(), &st) != 0) {
+        return Status(core::StatusCode::IoError,
+                      "cannot read the free space of " + directory + ": " + std::strerror(errno));
+    }
+    // f_bavail: what an unprivileged writer may still use (root's reserve excluded).
+    return static_cast<uint64_t>(st.f_bavail) * st.f_frsize;
+}
+
 Result<std::unique_ptr<Recorder>> Recorder::open(const RecorderOptions& options,
                                                  std::shared_ptr<core::MessageQueue> queue) {
     std::unique_ptr<Recorder> recorder(new Recorder(options, std::move(queue)));
-    if (auto s = recorder->writer_.open(options.path, options.mcap); !s.isOk()) return s;
+    if (!recorder->options_.openFile) recorder->options_.openFile = createPosixFile;
+    const std::string name = logFileName(0);
+    auto file = recorder->options_.openFile(options.directory + "/" + name);
+    if (!file.isOk()) return file.status();
+    if (auto s = recorder->writer_.open(std::move(file).value(), options.mcap, options.metadata);
+        !s.isOk()) {
+        return s;
+    }
+    recorder->counters_.files.push_back(name);
+    if (auto s = recorder->checkFreeSpace(); !s.isOk()) return s;
     return recorder;
 }
 
 Recorder::Recorder(RecorderOptions options, std::shared_ptr<core::MessageQueue> queue)
-    : options_(std::move(options)), queue_(std::move(queue)) {}
+    : options_(std::move(options)), queue_(std::move(queue)) {
+    lastBeatNs_ = steadyNs();
+}
 
 Recorder::~Recorder() {
     if (thread_.joinable()) {
@@ -31,46 +72,110 @@ void Recorder::start() {
     thread_ = std::thread([this] { run(); });
 }
 
-Status Recorder::writeOne(const core::Message& message) {
-    if (auto s = writer_.write(message); !s.isOk()) return s;
-    std::lock_guard lock(mutex_);
-    ++counters_.messagesWritten;
-    counters_.topics[message.topic] = writer_.topics().at(message.topic);
-    counters_.fileBytes = writer_.bytesWritten();
+Status Recorder::checkFreeSpace() {
+    lastSpaceCheck_ = std::chrono::steady_clock::now();
+    auto free = freeDiskBytes(options_.directory);
+    if (!free.isOk()) return free.status();
+    {
+        std::lock_guard lock(mutex_);
+        counters_.freeBytes = free.value();
+    }
+    if (free.value() < options_.minFreeBytes) {
+        return Status(core::StatusCode::IoError,
+                      "free disk space is down to " + megabytes(free.value()) + ", below the " +
+                          megabytes(options_.minFreeBytes) +
+                          " minimum: recording stopped to keep the disk usable; free space or "
+                          "record to another --out");
+    }
     return Status::ok();
+}
+
+Status Recorder::splitIfDue(const core::Message& message) {
+    const core::Stamp receive = message.header().receiveTime;
+    const bool sizeDue =
+        options_.maxFileBytes > 0 && writer_.bytesWritten() >= options_.maxFileBytes;
+    const bool timeDue = options_.maxFileDuration.count() > 0 && fileHasMessages_ &&
+                         receive - fileFirstReceive_ >= options_.maxFileDuration;
+    if (sizeDue || timeDue) {
+        const std::string name = logFileName(++fileIndex_);
+        auto file = options_.openFile(options_.directory + "/" + name);
+        if (!file.isOk()) return file.status();
+        if (auto s = writer_.continueIn(std::move(file).value()); !s.isOk()) return s;
+        fileHasMessages_ = false;
+        std::lock_guard lock(mutex_);
+        counters_.files.push_back(name);
+        spdlog::info("recorder: continuing in {}", name);
+    }
+    if (!fileHasMessages_) fileFirstReceive_ = receive, fileHasMessages_ = true;
+    return Status::ok();
+}
+
+Status Recorder::writeOne(const core::Message& message) {
+    if (auto s = splitIfDue(message); !s.isOk()) return s;
+    if (auto s = writer_.write(message); !s.isOk()) return s;
+    publishCounters();
+    return Status::ok();
+}
+
+void Recorder::publishCounters() {
+    std::lock_guard lock(mutex_);
+    counters_.messagesWritten = writer_.messagesWritten() - writer_.lostMessages();
+    counters_.topics = writer_.topics();
+    counters_.fileBytes = writer_.totalBytesWritten();
+}
+
+void Recorder::stopWriting(const std::string& reason, const Status& error) {
+    spdlog::error("recorder: {}; recording into {} stops here", reason, options_.directory);
+    writing_ = false;
+    // Close now, not at the end: the file is made valid while the disk still has the room
+    // that the given-up chunk freed.
+    const Status closed = writer_.close();
+    if (!closed.isOk()) {
+        spdlog::error("recorder: closing the file: {}; the {} messages of its open chunk are lost",
+                      closed.message(), writer_.lostMessages());
+    }
+    publishCounters();
+    std::lock_guard lock(mutex_);
+    counters_.messagesLost += writer_.lostMessages();
+    stopReason_ = reason;
+    error_ = error;
 }
 
 void Recorder::run() {
     pthread_setname_np(pthread_self(), "recorder");
     auto chunkOpened = std::chrono::steady_clock::now();
-    bool failed = false;
     while (!queue_->closedAndEmpty()) {
+        lastBeatNs_ = steadyNs();
         auto message = queue_->pop(std::chrono::milliseconds(100));
-        if (message && !failed) {
+        if (!writing_) {
+            // Keep draining so drivers never back up; every message is counted as lost.
+            if (message) {
+                std::lock_guard lock(mutex_);
+                ++counters_.messagesLost;
+            }
+            continue;
+        }
+        Status s = Status::ok();
+        if (message) {
             if (writer_.openChunkBytes() == 0) chunkOpened = std::chrono::steady_clock::now();
-            if (Status s = writeOne(*message); !s.isOk()) {
-                // Keep draining so drivers never back up, but say loudly that data is lost.
-                spdlog::error("recorder: {}; recording into {} stops here", s.message(),
-                              options_.path);
+            s = writeOne(*message);
+            if (!s.isOk()) {
                 std::lock_guard lock(mutex_);
-                error_ = s;
-                failed = true;
-            }
-        } else if (message) {
-            std::lock_guard lock(mutex_);
-            ++counters_.messagesLost;
-        }
-        if (!failed && writer_.openChunkBytes() > 0 &&
-            std::chrono::steady_clock::now() - chunkOpened >= options_.maxChunkAge) {
-            if (Status s = writer_.flushChunk(); !s.isOk()) {
-                std::lock_guard lock(mutex_);
-                error_ = s, failed = true;
+                ++counters_.messagesLost;  // it never reached a chunk
             }
         }
+        const auto now = std::chrono::steady_clock::now();
+        if (s.isOk() && writer_.openChunkBytes() > 0 && now - chunkOpened >= options_.maxChunkAge) {
+            s = writer_.flushChunk();
+        }
+        if (s.isOk() && now - lastSpaceCheck_ >= kSpaceCheckPeriod) s = checkFreeSpace();
+        if (!s.isOk()) stopWriting(s.message(), s);
     }
-    Status closed = writer_.close();
+    if (!writing_) return;
+    const Status closed = writer_.close();
+    publishCounters();
     std::lock_guard lock(mutex_);
-    counters_.fileBytes = writer_.bytesWritten();
+    counters_.messagesLost += writer_.lostMessages();
     if (error_.isOk()) error_ = closed;
 }
 
@@ -83,6 +188,15 @@ Status Recorder::finish() {
 RecorderCounters Recorder::counters() const {
     std::lock_guard lock(mutex_);
     return counters_;
+}
+
+std::string Recorder::stopReason() const {
+    std::lock_guard lock(mutex_);
+    return stopReason_;
+}
+
+core::Duration Recorder::stalledFor() const {
+    return std::chrono::nanoseconds(steadyNs() - lastBeatNs_.load());
 }
 
 }  // namespace livgm::recorder

@@ -88,7 +88,14 @@ Status writeSessionJson(const std::string& path, const SessionReport& r) {
         .field("messages_written", r.recorder.messagesWritten)
         .field("messages_lost", r.recorder.messagesLost)
         .field("queue_drops", r.busDrops)
-        .field("file_bytes", r.recorder.fileBytes);
+        .field("file_bytes", r.recorder.fileBytes)
+        .field("disk_free_bytes", r.recorder.freeBytes);
+    // A topic's drops are summed over the consumers: for the log only the recorder's count,
+    // but a live mapper that fell behind is worth knowing about too.
+    std::map<std::string, uint64_t> recorderDrops;
+    for (const auto& q : r.queues) {
+        if (q.name == "recorder") recorderDrops = q.droppedByTopic;
+    }
     j.key("topics").beginObject();
     for (const auto& [topic, t] : r.recorder.topics) {
         j.key(topic)
@@ -96,9 +103,28 @@ Status writeSessionJson(const std::string& path, const SessionReport& r) {
             .field("schema", t.schema)
             .field("messages", t.messages)
             .field("bytes", t.bytes)
+            .field("dropped", recorderDrops.count(topic) ? recorderDrops.at(topic) : 0)
             .endObject();
     }
+    // A topic whose every message was dropped still shows up.
+    for (const auto& [topic, n] : recorderDrops) {
+        if (r.recorder.topics.count(topic)) continue;
+        j.key(topic).beginObject().field("messages", 0).field("dropped", n).endObject();
+    }
     j.endObject().endObject();
+    j.key("queues").beginArray();
+    for (const auto& q : r.queues) {
+        j.beginObject()
+            .field("consumer", q.name)
+            .field("delivered", q.delivered)
+            .field("dropped", q.dropped)
+            .field("peak_bytes", static_cast<uint64_t>(q.peakQueuedBytes))
+            .field("max_bytes", static_cast<uint64_t>(q.maxQueuedBytes));
+        j.key("dropped_by_topic").beginObject();
+        for (const auto& [topic, n] : q.droppedByTopic) j.field(topic, n);
+        j.endObject().endObject();
+    }
+    j.endArray();
     j.key("devices").beginArray();
     for (const auto& d : r.devices) {
         j.beginObject().field("name", d.name).field("state", d.state);

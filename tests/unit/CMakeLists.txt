@@ -10,7 +10,7 @@ function(livgm_unit_tests name)
 endfunction()
 
 livgm_unit_tests(livgm_core_tests
-    SOURCES core/bounded_queue_test.cpp core/bus_test.cpp core/duration_text_test.cpp
+    SOURCES core/bounded_queue_test.cpp core/bus_test.cpp core/unit_text_test.cpp
             core/json_writer_test.cpp core/rig_description_test.cpp core/stamp_test.cpp
     LIBS livgm_core)
 

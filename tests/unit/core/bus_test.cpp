@@ -38,6 +38,43 @@ TEST(Bus, SubscribersShareOnePayload) {
     EXPECT_EQ(ma->header().stamp.nanoseconds(), 42);
 }
 
+Message imageMessage(size_t bytes) {
+    auto image = std::make_shared<Image>();
+    image->data.resize(bytes);
+    return {"/camera/image_raw", std::move(image)};
+}
+
+TEST(Bus, AByteBudgetBoundsMemoryAndDropsAreCountedPerTopic) {
+    Bus bus;
+    // Room for about three 1 MB frames, however many IMU samples are queued beside them.
+    auto q = bus.subscribe("recorder", 100000, 3'300'000);
+    for (int i = 0; i < 10; ++i) bus.publish(imageMessage(1'000'000));
+    for (int i = 0; i < 50; ++i) bus.publish(imuMessage(i));
+    const auto c = bus.subscriberCounters().at(0);
+    EXPECT_LE(c.queuedBytes, 3'300'000u);
+    EXPECT_EQ(c.peakQueuedBytes, c.queuedBytes);
+    EXPECT_EQ(c.droppedByTopic.at("/camera/image_raw"), 7u);
+    // The small messages still fit beside the frames: a camera flood does not starve the IMU.
+    EXPECT_EQ(c.droppedByTopic.count("/livox/imu"), 0u);
+    EXPECT_EQ(c.dropped, 7u);
+    EXPECT_EQ(q->size(), 53u);
+    // Draining frees the budget again.
+    while (q->pop(std::chrono::milliseconds(0))) {
+    }
+    EXPECT_EQ(bus.subscriberCounters().at(0).queuedBytes, 0u);
+    bus.publish(imageMessage(1'000'000));
+    EXPECT_EQ(q->size(), 1u);
+}
+
+TEST(Bus, AMessageLargerThanTheBudgetStillPassesAnEmptyQueue) {
+    Bus bus;
+    auto q = bus.subscribe("recorder", 10, 1000);
+    bus.publish(imageMessage(5000));
+    bus.publish(imageMessage(5000));
+    EXPECT_EQ(q->size(), 1u);  // the first passes, the second waits its turn and is dropped
+    EXPECT_EQ(bus.subscriberCounters().at(0).dropped, 1u);
+}
+
 TEST(Bus, CloseEndsEverySubscription) {
     Bus bus;
     auto q = bus.subscribe("recorder", 4);

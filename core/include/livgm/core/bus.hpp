@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -20,14 +21,19 @@ struct SubscriberCounters {
     std::string name;
     uint64_t delivered = 0;
     uint64_t dropped = 0;
+    std::map<std::string, uint64_t> droppedByTopic;  // only topics that lost something
+    size_t queuedBytes = 0;
+    size_t peakQueuedBytes = 0;
+    size_t maxQueuedBytes = 0;  // the budget; 0: bounded by count only
 };
 
 // Thread-safe. Subscribing while drivers publish is allowed; a subscriber sees the messages
 // published after it subscribed.
 class Bus {
   public:
-    // `name` identifies the consumer in drop reports ("recorder", "lio").
-    std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity);
+    // `name` identifies the consumer in drop reports ("recorder", "lio"). The queue holds at
+    // most `capacity` messages and, when maxBytes > 0, at most that many payload bytes.
+    std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity, size_t maxBytes = 0);
 
     // Hands the message to every subscriber's queue; full queues count a drop.
     void publish(const Message& message);
@@ -42,6 +48,7 @@ class Bus {
     struct Subscriber {
         std::string name;
         std::shared_ptr<MessageQueue> queue;
+        std::map<std::string, uint64_t> droppedByTopic;
     };
     mutable std::mutex mutex_;
     std::vector<Subscriber> subscribers_;

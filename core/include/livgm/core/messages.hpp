@@ -83,27 +83,28 @@ struct LidarStatus {
     Header header;
     std::string device;  // the broadcast code (serial number)
     bool connected = false;
-    uint8_t workState = 255;  // 0 initialising, 1 normal, 2 power-saving, 3 standby, 4 error, 255 unknown
+    uint8_t workState =
+        255;  // 0 initialising, 1 normal, 2 power-saving, 3 standby, 4 error, 255 unknown
     uint8_t initProgress = 0;  // percent, while initialising
-    uint32_t statusWord = 0;  // raw, as the device sent it
-    uint8_t temperature = 0;  // 0 normal, 1 high or low, 2 extremely high or low
-    uint8_t voltage = 0;      // 0 normal, 1 high, 2 extremely high
-    uint8_t motor = 0;        // 0 normal, 1 warning, 2 error
-    uint8_t dirty = 0;        // 0 clean, 1 dirty or blocked
+    uint32_t statusWord = 0;   // raw, as the device sent it
+    uint8_t temperature = 0;   // 0 normal, 1 high or low, 2 extremely high or low
+    uint8_t voltage = 0;       // 0 normal, 1 high, 2 extremely high
+    uint8_t motor = 0;         // 0 normal, 1 warning, 2 error
+    uint8_t dirty = 0;         // 0 clean, 1 dirty or blocked
     bool firmwareError = false;
     bool ppsOk = false;
     bool ptpOk = false;
     bool fanWarning = false;
     bool selfHeating = false;
     bool endOfLife = false;
-    uint8_t timeSyncSource = 0;  // 0 none, 1 PTP, 2 GPS, 3 PPS, 4 abnormal (source lost)
-    uint8_t systemStatus = 0;    // 0 normal, 1 warning, 2 error
-    uint8_t timestampType = 0;   // of the last data packet: 0 none, 1 PTP, 3 GPS, 4 PPS
+    uint8_t timeSyncSource = 0;    // 0 none, 1 PTP, 2 GPS, 3 PPS, 4 abnormal (source lost)
+    uint8_t systemStatus = 0;      // 0 normal, 1 warning, 2 error
+    uint8_t timestampType = 0;     // of the last data packet: 0 none, 1 PTP, 3 GPS, 4 PPS
     int64_t lastDeviceTimeNs = 0;  // raw device time of the last data packet
     uint64_t packets = 0;
     uint64_t points = 0;
     uint64_t lostPackets = 0;
-    uint64_t strangerDatagrams = 0;  // from an address other than the connected device
+    uint64_t strangerDatagrams = 0;   // from an address other than the connected device
     uint64_t malformedDatagrams = 0;  // bad CRC, truncated, wrong length, unknown type
     uint64_t reconnects = 0;
 };
@@ -128,5 +129,8 @@ struct Message {
 
     const Header& header() const;
 };
+
+// The heap bytes a message's payload holds (points, pixels): what a queue's memory budget counts.
+size_t payloadBytes(const Message& message);
 
 }  // namespace livgm::core

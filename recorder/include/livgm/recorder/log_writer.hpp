@@ -5,7 +5,9 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "livgm/core/messages.hpp"
 #include "livgm/core/status.hpp"
@@ -21,26 +23,47 @@ struct TopicCounters {
 
 // Thread-bound.
 class LogWriter {
-public:
-    core::Status open(const std::string& path, const McapWriterOptions& options);
+  public:
+    // `metadata` (rig, calibration, software) goes into every file this writer opens, so each
+    // split file can be read on its own.
+    core::Status open(const std::string& path, const McapWriterOptions& options,
+                      std::vector<MetadataRecord> metadata = {});
+    core::Status open(std::unique_ptr<OutputFile> file, const McapWriterOptions& options,
+                      std::vector<MetadataRecord> metadata = {});
+    // Closes the current file and continues in a new one. Every file gets its own schemas and
+    // channels; sequence numbers run on across files, so a reader can prove nothing was lost
+    // or repeated at the split.
+    core::Status continueIn(std::unique_ptr<OutputFile> file);
+
     // Encodes the message as CDR; the first message of a topic adds its schema and channel.
     core::Status write(const core::Message& message);
-    core::Status flushChunk() { return writer_.flushChunk(); }
-    size_t openChunkBytes() const { return writer_.openChunkBytes(); }
-    core::Status close() { return writer_.close(); }
+    core::Status flushChunk() { return writer_->flushChunk(); }
+    size_t openChunkBytes() const { return writer_->openChunkBytes(); }
+    core::Status close() { return writer_->close(); }
 
-    uint64_t bytesWritten() const { return writer_.bytesWritten(); }
-    uint64_t messagesWritten() const { return writer_.messageCount(); }
+    // Of the current file, and of every file.
+    uint64_t bytesWritten() const { return writer_->bytesWritten(); }
+    uint64_t totalBytesWritten() const { return bytesBefore_ + writer_->bytesWritten(); }
+    // Of every file: accepted messages whose chunk a failing disk never took.
+    uint64_t lostMessages() const { return lostBefore_ + writer_->lostMessages(); }
+    // Over every file.
+    uint64_t messagesWritten() const { return messagesWritten_; }
     const std::map<std::string, TopicCounters>& topics() const { return topics_; }
 
-private:
+  private:
     core::Result<uint16_t> channelFor(const core::Message& message);
+    core::Status startFile(std::unique_ptr<OutputFile> file);
 
-    McapWriter writer_;
-    std::map<std::string, uint16_t> channels_;
-    std::map<std::string, uint16_t> schemas_;
-    std::map<uint16_t, uint32_t> sequences_;
+    McapWriterOptions options_;
+    std::vector<MetadataRecord> metadata_;
+    std::unique_ptr<McapWriter> writer_ = std::make_unique<McapWriter>();
+    uint64_t lostBefore_ = 0;  // of the closed files
+    uint64_t bytesBefore_ = 0;
+    std::map<std::string, uint16_t> channels_;  // of the current file
+    std::map<std::string, uint16_t> schemas_;   // of the current file
+    std::map<std::string, uint32_t> sequences_;
     std::map<std::string, TopicCounters> topics_;
+    uint64_t messagesWritten_ = 0;
 };
 
 }  // namespace livgm::recorder

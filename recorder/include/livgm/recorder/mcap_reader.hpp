@@ -40,6 +40,7 @@ struct ScanCallbacks {
     std::function<void(const SchemaRecord&)> onSchema;
     std::function<void(const ChannelRecord&)> onChannel;
     std::function<void(const MessageView&)> onMessage;
+    std::function<void(const MetadataRecord&)> onMetadata;
 };
 
 // Reads `path` from the first byte to the last. Schemas and channels are reported before the

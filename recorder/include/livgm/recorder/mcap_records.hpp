@@ -67,6 +67,19 @@ struct MessageView {
     std::span<const uint8_t> data;
 };
 
+// Named string pairs (rig, calibration, software): a Metadata record in the data section, found
+// through a Metadata Index in the summary.
+struct MetadataRecord {
+    std::string name;
+    std::map<std::string, std::string> metadata;
+};
+
+struct MetadataIndexRecord {
+    uint64_t offset = 0;
+    uint64_t length = 0;
+    std::string name;
+};
+
 struct ChunkIndexRecord {
     uint64_t messageStartTime = 0;
     uint64_t messageEndTime = 0;

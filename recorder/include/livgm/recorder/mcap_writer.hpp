@@ -4,14 +4,26 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "livgm/core/status.hpp"
 #include "livgm/recorder/mcap_records.hpp"
+#include "livgm/recorder/output_file.hpp"
 
 namespace livgm::recorder {
+
+// When the writer asks the kernel to put the file on the storage device. A chunk in the page
+// cache is lost in a power cut; a chunk that was synced is not.
+enum class SyncPolicy {
+    EveryChunk,  // fsync after each chunk: a power cut loses at most the open chunk
+    OnClose,     // fsync once at the end: the least disk traffic, a power cut may lose more
+    Never,       // leave it to the kernel (benchmarks, throw-away logs)
+};
+const char* toString(SyncPolicy policy);
+bool syncPolicyFromName(const std::string& name, SyncPolicy& out);
 
 struct McapWriterOptions {
     std::string profile = "ros2";
@@ -21,6 +33,7 @@ struct McapWriterOptions {
     // lose, so the recorder also closes them on a timer (flushChunk).
     size_t chunkSize = 4 * 1024 * 1024;
     int zstdLevel = 1;  // fast: the recorder must keep up with the sensors on 2 cores
+    SyncPolicy sync = SyncPolicy::EveryChunk;
 };
 
 // Thread-bound: one thread writes a file.
@@ -32,6 +45,7 @@ class McapWriter {
     ~McapWriter();
 
     core::Status open(const std::string& path, const McapWriterOptions& options);
+    core::Status open(std::unique_ptr<OutputFile> file, const McapWriterOptions& options);
 
     // Schemas and channels are written straight into the data section, ahead of any chunk
     // that uses them, so a reader of a truncated file still knows every channel it meets.
@@ -40,6 +54,8 @@ class McapWriter {
     core::Result<uint16_t> addChannel(const std::string& topic, uint16_t schemaId,
                                       const std::string& messageEncoding,
                                       const std::map<std::string, std::string>& metadata);
+
+    core::Status addMetadata(const MetadataRecord& metadata);
 
     core::Status write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
                        uint64_t publishTime, std::span<const uint8_t> data);
@@ -52,16 +68,20 @@ class McapWriter {
     // Writes the last chunk, Data End, the summary and the footer, and closes the file.
     core::Status close();
 
-    bool isOpen() const { return fd_ >= 0; }
+    bool isOpen() const { return file_ != nullptr; }
     uint64_t bytesWritten() const { return offset_; }
+    // Messages in chunks on disk, and those of the open chunk still waiting.
     uint64_t messageCount() const { return statistics_.messageCount; }
+    uint64_t pendingMessages() const { return chunkMessages_; }
+    // Messages accepted by write() whose chunk could never be written (close after a failure).
+    uint64_t lostMessages() const { return lostMessages_; }
 
   private:
     core::Status writeBytes(std::span<const uint8_t> bytes);
     core::Status writeRecord(Opcode opcode, std::span<const uint8_t> content);
+    core::Status finishFile(core::Status status);
 
-    int fd_ = -1;
-    std::string path_;
+    std::unique_ptr<OutputFile> file_;
     McapWriterOptions options_;
     uint64_t offset_ = 0;
     uint32_t crc_ = 0;  // of every byte written so far: Data End carries it
@@ -69,12 +89,15 @@ class McapWriter {
     std::vector<ChannelRecord> channels_;
     StatisticsRecord statistics_;
     std::vector<ChunkIndexRecord> chunkIndexes_;
+    std::vector<MetadataIndexRecord> metadataIndexes_;
 
     // The open chunk: its records, their per-channel index and the time span they cover.
     std::vector<uint8_t> chunk_;
     std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> chunkMessageIndex_;
     uint64_t chunkStart_ = 0;
     uint64_t chunkEnd_ = 0;
+    uint64_t chunkMessages_ = 0;
+    uint64_t lostMessages_ = 0;
 };
 
 }  // namespace livgm::recorder

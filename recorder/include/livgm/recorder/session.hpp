@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "livgm/core/bus.hpp"
 #include "livgm/core/stamp.hpp"
 #include "livgm/core/status.hpp"
 #include "livgm/recorder/recorder.hpp"
@@ -38,7 +39,8 @@ struct SessionReport {
     std::string stopReason;  // "duration reached", "signal", "error: ..."
     std::vector<std::string> logFiles;
     RecorderCounters recorder;
-    uint64_t busDrops = 0;  // messages a full queue refused
+    uint64_t busDrops = 0;                         // messages a full queue refused
+    std::vector<core::SubscriberCounters> queues;  // per consumer: drops by topic, memory
     std::vector<DeviceReport> devices;
     std::string health;  // "ok", or what went wrong
 };

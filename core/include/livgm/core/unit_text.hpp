@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Durations as users type them on the command line: "10s", "250ms", "2m", "1h", or bare seconds.
+// Quantities as users type them on the command line: durations ("10s", "250ms", "2m", "1h", or
+// bare seconds) and sizes ("500MB", "2GB", "64KiB", or bare bytes).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "livgm/core/stamp.hpp"
@@ -10,5 +12,6 @@
 namespace livgm::core {
 
 Result<Duration> parseDuration(const std::string& text);
+Result<uint64_t> parseByteSize(const std::string& text);
 
 }  // namespace livgm::core

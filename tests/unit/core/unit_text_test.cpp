@@ -1,4 +1,4 @@
-#include "livgm/core/duration_text.hpp"
+#include "livgm/core/unit_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,6 +18,23 @@ TEST(ParseDuration, RejectsNonsenseWithAnExample) {
         ASSERT_FALSE(r.isOk()) << bad;
         EXPECT_EQ(r.status().code(), StatusCode::InvalidInput);
         EXPECT_NE(r.status().message().find("e.g. 10s"), std::string::npos);
+    }
+}
+
+TEST(ParseByteSize, AcceptsDecimalAndBinaryUnits) {
+    EXPECT_EQ(parseByteSize("500MB").value(), 500'000'000u);
+    EXPECT_EQ(parseByteSize("2GB").value(), 2'000'000'000u);
+    EXPECT_EQ(parseByteSize("1.5GB").value(), 1'500'000'000u);
+    EXPECT_EQ(parseByteSize("512MiB").value(), 512u * 1024 * 1024);
+    EXPECT_EQ(parseByteSize("4096").value(), 4096u);
+    EXPECT_EQ(parseByteSize("0").value(), 0u);
+}
+
+TEST(ParseByteSize, RejectsNonsenseWithAnExample) {
+    for (const char* bad : {"", "big", "2 GB", "2gb", "-1MB", "5PB"}) {
+        const auto r = parseByteSize(bad);
+        ASSERT_FALSE(r.isOk()) << bad;
+        EXPECT_NE(r.status().message().find("e.g. 500MB"), std::string::npos);
     }
 }
 

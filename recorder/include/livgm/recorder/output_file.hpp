@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// OutputFile: the few file operations a log writer needs. The real one is a POSIX file; tests put
+// a failing or stalling one underneath to show what the recorder does when the disk misbehaves.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "livgm/core/status.hpp"
+
+namespace livgm::recorder {
+
+class OutputFile {
+  public:
+    virtual ~OutputFile() = default;
+    // Writes every byte or fails; after a failure part of the bytes may be on disk.
+    virtual core::Status write(std::span<const uint8_t> bytes) = 0;
+    // Pushes what was written to the storage device (fsync).
+    virtual core::Status sync() = 0;
+    // Cuts the file back to `size` bytes: how a writer takes back a half-written record.
+    virtual core::Status truncate(uint64_t size) = 0;
+    virtual core::Status close() = 0;
+    virtual const std::string& path() const = 0;
+};
+
+// "writing <path> failed: <strerror>" plus what to do about it (disk full, I/O error).
+core::Status fileError(const std::string& what, const std::string& path, int error);
+
+// Creates a new file; it must not exist.
+core::Result<std::unique_ptr<OutputFile>> createPosixFile(const std::string& path);
+
+}  // namespace livgm::recorder

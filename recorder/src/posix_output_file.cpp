@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "livgm/recorder/output_file.hpp"
+
+namespace livgm::recorder {
+
+using core::Status;
+using core::StatusCode;
+
+namespace {
+
+std::string hintFor(int error) {
+    switch (error) {
+        case ENOSPC:
+            return " (the disk is full: free space or record to another --out)";
+        case EDQUOT:
+            return " (the disk quota is used up)";
+        case EIO:
+            return " (the storage device reported an I/O error: check the disk and cable)";
+        default:
+            return "";
+    }
+}
+
+class PosixOutputFile final : public OutputFile {
+  public:
+    PosixOutputFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
+    ~PosixOutputFile() override {
+        if (fd_ >= 0) ::close(fd_);
+    }
+
+    Status write(std::span<const uint8_t> bytes) override {
+        while (!bytes.empty()) {
+            const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+            if (n < 0 && errno == EINTR) continue;
+            if (n < 0) return failure("writing");
+            bytes = bytes.subspan(static_cast<size_t>(n));
+        }
+        return Status::ok();
+    }
+    Status sync() override { return ::fsync(fd_) == 0 ? Status::ok() : failure("fsync of"); }
+    Status truncate(uint64_t size) override {
+        if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) return failure("truncating");
+        if (::lseek(fd_, static_cast<off_t>(size), SEEK_SET) < 0) return failure("seeking in");
+        return Status::ok();
+    }
+    Status close() override {
+        if (fd_ < 0) return Status::ok();
+        const int result = ::close(fd_);
+        fd_ = -1;
+        return result == 0 ? Status::ok() : failure("closing");
+    }
+    const std::string& path() const override { return path_; }
+
+  private:
+    Status failure(const char* what) const { return fileError(what, path_, errno); }
+
+    int fd_;
+    std::string path_;
+};
+
+}  // namespace
+
+Status fileError(const std::string& what, const std::string& path, int error) {
+    return Status(StatusCode::IoError,
+                  what + " " + path + " failed: " + std::strerror(error) + hintFor(error));
+}
+
+core::Result<std::unique_ptr<OutputFile>> createPosixFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        return Status(StatusCode::IoError,
+                      "cannot create " + path + ": " + std::strerror(errno) +
+                          (errno == EEXIST ? " (it exists; pick another --out)" : ""));
+    }
+    return std::unique_ptr<OutputFile>(new PosixOutputFile(fd, path));
+}
+
+}  // namespace livgm::recorder
