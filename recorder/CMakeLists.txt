@@ -14,6 +14,7 @@ add_library(livgm_recorder STATIC
     src/ros2_schemas.cpp
     src/service_notifier.cpp
     src/session.cpp
+    src/stream_anomalies.cpp
 )
 # Our own message definitions (msg/*.msg) become string constants, so the schema text stored in
 # every log is exactly the file the interop checks read.

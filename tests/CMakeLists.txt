@@ -34,6 +34,11 @@ add_test(NAME livox_faults_end_to_end
 add_test(NAME log_recover_cut_files
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/log_recover_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/log_recover)
+add_test(NAME record_faults
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_faults.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_faults)
+# Exit 77: no tmpfs could be mounted (not root); the injected-ENOSPC unit tests still ran.
+set_tests_properties(record_faults PROPERTIES RESOURCE_LOCK sim_rig_ports SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME interop_cdr_golden_oracle
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/interop/make_cdr_golden.mjs --check
             ${CMAKE_CURRENT_SOURCE_DIR}/unit/recorder/golden)

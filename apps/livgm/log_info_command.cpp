@@ -47,6 +47,46 @@ std::string advice(recorder::FileHealth health) {
     }
 }
 
+const char* kindName(recorder::TopicSummary::Anomaly::Kind kind) {
+    using Kind = recorder::TopicSummary::Anomaly::Kind;
+    return kind == Kind::Gap ? "gap" : kind == Kind::TimeBackwards ? "time_backwards" : "rate_drop";
+}
+
+std::string anomalyText(const recorder::TopicSummary& t, const recorder::TopicSummary::Anomaly& a) {
+    using Kind = recorder::TopicSummary::Anomaly::Kind;
+    char text[160];
+    const double ms = (a.endNs - a.startNs) * 1e-6;
+    if (a.kind == Kind::Gap) {
+        std::snprintf(text, sizeof(text), "gap of %.0f ms (about %.0f messages missing)", ms,
+                      (a.endNs - a.startNs) / static_cast<double>(t.usualPeriodNs) - 1);
+    } else if (a.kind == Kind::TimeBackwards) {
+        std::snprintf(text, sizeof(text), "TIME WENT BACKWARDS by %.3f ms", -ms);
+    } else {
+        std::snprintf(text, sizeof(text), "rate dropped to %.1f Hz (usually %.1f Hz) for %.1f s",
+                      a.rateHz, 1e9 / t.usualPeriodNs, ms * 1e-3);
+    }
+    return text;
+}
+
+// The record the recorder leaves at the end of each file: what it had dropped by then.
+void printDrops(const recorder::LogSummary& s) {
+    if (!s.hasDropRecord) {
+        if (s.scan.health != recorder::FileHealth::Complete) {
+            std::printf("drops: unknown (the recorder did not close this file)\n");
+        }
+        return;
+    }
+    std::string list;
+    uint64_t total = 0;
+    for (const auto& [key, value] : s.drops) {
+        const uint64_t n = std::stoull(value);
+        total += n;
+        if (n > 0) list += "  " + key + " " + value;
+    }
+    std::printf("drops recorded by the recorder (session totals when this file closed): %s\n",
+                total == 0 ? "none" : list.c_str() + 2);
+}
+
 void printText(const recorder::LogSummary& s) {
     const auto& scan = s.scan;
     std::printf("%s: %s, %s", s.path.c_str(), humanBytes(scan.fileSize).c_str(),
@@ -64,6 +104,17 @@ void printText(const recorder::LogSummary& s) {
                     t.messages ? utc(t.lastStampNs).c_str() : "-", gap,
                     humanBytes(t.bytes).c_str());
     }
+    for (const auto& t : s.topics) {
+        for (const auto& a : t.anomalies) {
+            std::printf("%s  %s  %s\n", t.topic.c_str(), utc(a.startNs).c_str(),
+                        anomalyText(t, a).c_str());
+        }
+        if (t.moreAnomalies) {
+            std::printf("%s  ... and %llu more\n", t.topic.c_str(),
+                        static_cast<unsigned long long>(t.moreAnomalies));
+        }
+    }
+    printDrops(s);
     for (const auto& d : s.devices) {
         if (d.events.empty()) continue;  // its status messages were lost with the damage
         std::printf(
@@ -111,10 +162,27 @@ void printJson(const recorder::LogSummary& s) {
             .field("last_stamp_ns", t.lastStampNs);
         j.field("largest_gap_ns", t.largestGapNs)
             .field("largest_gap_at_ns", t.largestGapAtNs)
-            .field("bytes", t.bytes);
+            .field("bytes", t.bytes)
+            .field("usual_period_ns", t.usualPeriodNs);
+        j.key("anomalies").beginArray();
+        for (const auto& a : t.anomalies) {
+            j.beginObject()
+                .field("kind", kindName(a.kind))
+                .field("start_ns", a.startNs)
+                .field("end_ns", a.endNs);
+            if (a.kind == recorder::TopicSummary::Anomaly::Kind::RateDrop)
+                j.field("rate_hz", a.rateHz);
+            j.endObject();
+        }
+        j.endArray().field("more_anomalies", t.moreAnomalies);
         j.endObject();
     }
     j.endArray();
+    if (s.hasDropRecord) {
+        j.key("drops").beginObject();
+        for (const auto& [key, value] : s.drops) j.field(key, uint64_t{std::stoull(value)});
+        j.endObject();
+    }
     j.key("devices").beginArray();
     for (const auto& d : s.devices) {
         j.beginObject()

@@ -168,6 +168,12 @@ int record(const RecordOptions& options) {
     }
     core::Bus bus;
     in.recorder.directory = dir.value();
+    in.recorder.queueDrops = [&bus] {
+        for (const auto& s : bus.subscriberCounters()) {
+            if (s.name == "recorder") return s.droppedByTopic;
+        }
+        return std::map<std::string, uint64_t>{};
+    };
     auto recorder = recorder::Recorder::open(
         in.recorder, bus.subscribe("recorder", options.queueCapacity, in.queueBytes));
     if (!recorder.isOk()) {

@@ -37,14 +37,17 @@ void noteChanges(DeviceHealth& d, const core::LidarStatus* before, const core::L
         d.events.push_back({t, "left the error state"});
     }
     if (changed(&core::LidarStatus::timeSyncSource)) {
-        d.events.push_back({t, std::string(now.timeSyncSource == 4 ? "TIME SYNC LOST: " : "time sync: ") +
-                                   syncName(now.timeSyncSource)});
+        d.events.push_back(
+            {t, std::string(now.timeSyncSource == 4 ? "TIME SYNC LOST: " : "time sync: ") +
+                    syncName(now.timeSyncSource)});
     }
     if (changed(&core::LidarStatus::systemStatus) && now.systemStatus > 0) {
-        d.events.push_back({t, now.systemStatus == 2 ? "system status: error" : "system status: warning"});
+        d.events.push_back(
+            {t, now.systemStatus == 2 ? "system status: error" : "system status: warning"});
     }
     if (before && now.lostPackets > before->lostPackets) {
-        d.events.push_back({t, std::to_string(now.lostPackets - before->lostPackets) + " packets lost"});
+        d.events.push_back(
+            {t, std::to_string(now.lostPackets - before->lostPackets) + " packets lost"});
     }
     d.device = now.device;
     d.reconnects = now.reconnects;
@@ -64,6 +67,7 @@ LogSummary summarizeLog(const std::string& path) {
     std::map<uint16_t, uint64_t> counted;
     std::map<uint16_t, size_t> statusChannels;  // channel -> index in summary.devices
     std::map<uint16_t, core::LidarStatus> lastStatus;
+    std::map<uint16_t, std::vector<int64_t>> stamps;
 
     ScanCallbacks callbacks;
     callbacks.onSchema = [&](const SchemaRecord& s) { schemaNames[s.id] = s.name; };
@@ -91,15 +95,25 @@ LogSummary summarizeLog(const std::string& path) {
         }
         ++t.messages;
         t.bytes += m.data.size();
+        stamps[m.channelId].push_back(stamp);
         if (const auto it = statusChannels.find(m.channelId); it != statusChannels.end()) {
             if (const auto status = decodeLidarStatus(m.data)) {
                 const auto last = lastStatus.find(m.channelId);
-                noteChanges(summary.devices[it->second], last == lastStatus.end() ? nullptr : &last->second, *status);
+                noteChanges(summary.devices[it->second],
+                            last == lastStatus.end() ? nullptr : &last->second, *status);
                 lastStatus[m.channelId] = *status;
             }
         }
     };
+    callbacks.onMetadata = [&](const MetadataRecord& m) {
+        if (m.name != "drops") return;
+        summary.hasDropRecord = true;
+        summary.drops = m.metadata;  // the last one wins: the totals when the file closed
+    };
     summary.scan = scanMcapFile(path, callbacks);
+    for (const auto& [channel, index] : byChannel) {
+        findAnomalies(stamps[channel], summary.topics[index]);
+    }
 
     if (summary.scan.statistics) {
         const auto& stats = *summary.scan.statistics;

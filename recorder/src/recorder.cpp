@@ -100,6 +100,7 @@ Status Recorder::splitIfDue(const core::Message& message) {
         const std::string name = logFileName(++fileIndex_);
         auto file = options_.openFile(options_.directory + "/" + name);
         if (!file.isOk()) return file.status();
+        if (auto s = writeDropRecord(); !s.isOk()) return s;
         if (auto s = writer_.continueIn(std::move(file).value()); !s.isOk()) return s;
         fileHasMessages_ = false;
         std::lock_guard lock(mutex_);
@@ -108,6 +109,27 @@ Status Recorder::splitIfDue(const core::Message& message) {
     }
     if (!fileHasMessages_) fileFirstReceive_ = receive, fileHasMessages_ = true;
     return Status::ok();
+}
+
+Status Recorder::writeDropRecord() {
+    MetadataRecord drops{"drops", {}};
+    for (const auto& [topic, counters] : writer_.topics()) drops.metadata[topic] = "0";
+    if (options_.queueDrops) {
+        for (const auto& [topic, n] : options_.queueDrops())
+            drops.metadata[topic] = std::to_string(n);
+    }
+    {
+        std::lock_guard lock(mutex_);
+        drops.metadata["messages_lost"] = std::to_string(counters_.messagesLost);
+    }
+    return writer_.addMetadata(drops);
+}
+
+Status Recorder::closeFile() {
+    // A disk too full for the record still gets its file closed: the record is a nicety.
+    const Status dropRecord = writeDropRecord();
+    const Status closed = writer_.close();
+    return closed.isOk() ? dropRecord : closed;
 }
 
 Status Recorder::writeOne(const core::Message& message) {
@@ -129,7 +151,7 @@ void Recorder::stopWriting(const std::string& reason, const Status& error) {
     writing_ = false;
     // Close now, not at the end: the file is made valid while the disk still has the room
     // that the given-up chunk freed.
-    const Status closed = writer_.close();
+    const Status closed = closeFile();
     if (!closed.isOk()) {
         spdlog::error("recorder: closing the file: {}; the {} messages of its open chunk are lost",
                       closed.message(), writer_.lostMessages());
@@ -172,7 +194,7 @@ void Recorder::run() {
         if (!s.isOk()) stopWriting(s.message(), s);
     }
     if (!writing_) return;
-    const Status closed = writer_.close();
+    const Status closed = closeFile();
     publishCounters();
     std::lock_guard lock(mutex_);
     counters_.messagesLost += writer_.lostMessages();

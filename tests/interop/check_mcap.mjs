@@ -3,7 +3,8 @@
 //  - the stream reader reaches the end of the file (done() is true),
 //  - the indexed reader's Statistics equal the messages counted per channel,
 //  - every message decodes with the ros2msg schema stored in the file.
-// Usage: node check_mcap.mjs FILE [--expect-topics /a,/b,...]
+//  - the Metadata records the stream holds are the ones the summary's Metadata Index lists.
+// Usage: node check_mcap.mjs FILE [--expect-topics /a,/b,...] [--expect-metadata rig,...]
 import { open } from "node:fs/promises";
 import { requireTool } from "./npm_tools.mjs";
 
@@ -16,6 +17,9 @@ const { MessageReader } = requireTool("@foxglove/rosmsg2-serialization");
 const [file, ...rest] = process.argv.slice(2);
 const expectArg = rest.indexOf("--expect-topics");
 const expectedTopics = expectArg >= 0 ? rest[expectArg + 1].split(",") : [];
+const metadataArg = rest.indexOf("--expect-metadata");
+const expectedMetadata = metadataArg >= 0 ? rest[metadataArg + 1].split(",") : [];
+const streamMetadata = [];
 const failures = [];
 const fail = (what) => failures.push(what);
 const decompressHandlers = await loadDecompressHandlers();
@@ -37,6 +41,7 @@ for (;;) {
     if (record.type === "Header") header = record;
     else if (record.type === "Schema") schemas.set(record.id, record);
     else if (record.type === "Channel") channels.set(record.id, record);
+    else if (record.type === "Metadata") streamMetadata.push(record.name);
     else if (record.type === "Message") {
       counted.set(record.channelId, (counted.get(record.channelId) ?? 0) + 1);
       const channel = channels.get(record.channelId);
@@ -77,7 +82,16 @@ const stats = indexed.statistics;
 if (!stats) fail("no Statistics record");
 let indexedCount = 0;
 for await (const _ of indexed.readMessages()) indexedCount++;
+const indexedMetadata = [];
+for await (const m of indexed.readMetadata()) indexedMetadata.push(m.name);
 await fh.close();
+if (indexedMetadata.join() !== streamMetadata.join()) {
+  fail(`Metadata Index lists [${indexedMetadata}], the data section holds [${streamMetadata}]`);
+}
+if (stats && stats.metadataCount !== streamMetadata.length) {
+  fail(`Statistics.metadataCount ${stats.metadataCount} != ${streamMetadata.length} Metadata records`);
+}
+for (const name of expectedMetadata) if (!indexedMetadata.includes(name)) fail(`metadata '${name}' is missing`);
 const total = [...counted.values()].reduce((a, b) => a + b, 0);
 if (stats && stats.messageCount !== BigInt(total)) fail(`Statistics.messageCount ${stats.messageCount} != ${total} counted`);
 if (indexedCount !== total) fail(`indexed readMessages yielded ${indexedCount}, stream counted ${total}`);
@@ -92,6 +106,6 @@ for (const t of expectedTopics) if (!topics.includes(t)) fail(`topic ${t} is mis
 if (total === 0) fail("the file holds no messages");
 
 const report = Object.fromEntries([...channels.values()].map((c) => [c.topic, counted.get(c.id) ?? 0]));
-console.log(JSON.stringify({ file, chunks: indexed.chunkIndexes.length, messages: total, topics: report }));
+console.log(JSON.stringify({ file, chunks: indexed.chunkIndexes.length, messages: total, topics: report, metadata: indexedMetadata }));
 for (const f of failures) console.error(`FAIL: ${f}`);
 process.exit(failures.length ? 1 : 0);

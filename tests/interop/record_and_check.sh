@@ -8,4 +8,5 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work"
 log=$("$livgm" record --rig "$rig" --duration 4s --out "$work" --compression "$compression")
 "$livgm" log info "$log"
-node "$here/check_mcap.mjs" "$log" --expect-topics /livox/lidar,/livox/scan_info,/livox/imu,/livox/status,/imu/data,/camera/image_raw,/camera/camera_info
+node "$here/check_mcap.mjs" "$log" --expect-topics /livox/lidar,/livox/scan_info,/livox/imu,/livox/status,/imu/data,/camera/image_raw,/camera/camera_info \
+    --expect-metadata rig,calibration,software

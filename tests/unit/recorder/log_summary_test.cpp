@@ -37,4 +37,72 @@ TEST(LogSummary, CountsRatesStampsGapsAndBytesPerTopic) {
     EXPECT_NEAR(topic.rateHz(), 300 / ((topic.lastStampNs - topic.firstStampNs) * 1e-9), 1e-9);
 }
 
+using Kind = TopicSummary::Anomaly::Kind;
+
+TEST(StreamAnomalies, FindsGapsBackwardTimeAndRateDropsAgainstTheUsualPeriod) {
+    // A 200 Hz IMU: 2 s steady, a 50 ms hole, 2 s steady, one stamp 3 ms back, 2 s steady,
+    // then 3 s at 40 % of the rate (every 2.5th sample: no single step is a gap), 2 s steady.
+    std::vector<int64_t> stamps;
+    int64_t t = 1'000'000'000;
+    const auto steady = [&](int n, int64_t step) {
+        for (int i = 0; i < n; ++i) stamps.push_back(t), t += step;
+    };
+    steady(400, 5'000'000);
+    t += 45'000'000;
+    steady(400, 5'000'000);
+    stamps.push_back(t - 8'000'000);  // 3 ms before the previous stamp
+    steady(400, 5'000'000);
+    const int64_t slowStart = t;
+    steady(240, 12'500'000);
+    steady(400, 5'000'000);
+
+    TopicSummary topic;
+    findAnomalies(stamps, topic);
+    EXPECT_EQ(topic.usualPeriodNs, 5'000'000);
+    std::vector<Kind> kinds;
+    for (const auto& a : topic.anomalies) kinds.push_back(a.kind);
+    ASSERT_EQ(kinds, (std::vector<Kind>{Kind::Gap, Kind::TimeBackwards, Kind::RateDrop}));
+    EXPECT_EQ(topic.anomalies[0].startNs, int64_t{1'000'000'000} + 399 * int64_t{5'000'000});
+    EXPECT_EQ(topic.anomalies[0].endNs - topic.anomalies[0].startNs, 50'000'000);
+    EXPECT_EQ(topic.anomalies[1].startNs - topic.anomalies[1].endNs, 3'000'000);
+    const auto& drop = topic.anomalies[2];
+    EXPECT_NEAR(drop.rateHz, 80, 8);
+    // The windows are a second long, so the stretch is found to within a second.
+    EXPECT_NEAR(drop.startNs * 1e-9, slowStart * 1e-9, 1.0);
+    EXPECT_NEAR((drop.endNs - drop.startNs) * 1e-9, 3.0, 1.0);
+}
+
+TEST(StreamAnomalies, ASteadyStreamHasNone) {
+    std::vector<int64_t> stamps;
+    for (int64_t i = 0; i < 2000; ++i) stamps.push_back(i * 5'000'000 + (i * 7919 % 13) * 100'000);
+    TopicSummary topic;
+    findAnomalies(stamps, topic);
+    EXPECT_TRUE(topic.anomalies.empty());  // 1.2 ms of jitter is not a gap
+}
+
+TEST(StreamAnomalies, AClockThatJumpsYearsCostsNoTime) {
+    // A device that was not synced at first: 1970 stamps, then 2026.
+    std::vector<int64_t> stamps;
+    for (int64_t i = 0; i < 500; ++i) stamps.push_back(i * 5'000'000);
+    for (int64_t i = 0; i < 500; ++i)
+        stamps.push_back(int64_t{1'797'000'000} * 1'000'000'000 + i * 5'000'000);
+    TopicSummary topic;
+    findAnomalies(stamps, topic);
+    ASSERT_EQ(topic.anomalies.size(), 1u);
+    EXPECT_EQ(topic.anomalies[0].kind, Kind::Gap);
+}
+
+TEST(StreamAnomalies, ListsTheFirstTwentyAndCountsTheRest) {
+    std::vector<int64_t> stamps;
+    int64_t t = 0;
+    for (int i = 0; i <= 3000; ++i) {  // a gap after every 100th sample: 30 gaps
+        stamps.push_back(t);
+        t += (i % 100 == 99) ? 30'000'000 : 5'000'000;
+    }
+    TopicSummary topic;
+    findAnomalies(stamps, topic);
+    EXPECT_EQ(topic.anomalies.size(), kMaxAnomalies);
+    EXPECT_EQ(topic.moreAnomalies, 30u - kMaxAnomalies);
+}
+
 }  // namespace livgm::recorder

@@ -138,6 +138,11 @@ TEST(Recorder, EveryFileCarriesTheMetadataRecords) {
     options.maxFileDuration = std::chrono::milliseconds(500);
     options.metadata = {{"rig", {{"name", "sim"}, {"yaml", "name: sim\n"}}},
                         {"software", {{"version", "1.2.3"}}}};
+    // What the bus refused in front of the recorder: it grows while the session runs.
+    uint64_t cameraDrops = 0;
+    options.queueDrops = [&cameraDrops] {
+        return std::map<std::string, uint64_t>{{"/camera/image_raw", cameraDrops += 5}};
+    };
     auto recorder = Recorder::open(options, bus.subscribe("recorder", 1000));
     ASSERT_TRUE(recorder.isOk());
     recorder.value()->start();
@@ -151,13 +156,20 @@ TEST(Recorder, EveryFileCarriesTheMetadataRecords) {
         ScanCallbacks callbacks;
         callbacks.onMetadata = [&](const MetadataRecord& m) { found.push_back(m); };
         const auto report = scanMcapFile(options.directory + "/" + name, callbacks);
-        ASSERT_EQ(found.size(), 2u) << name;
+        ASSERT_EQ(found.size(), 3u) << name;
         EXPECT_EQ(found[0].name, "rig");
         EXPECT_EQ(found[0].metadata.at("yaml"), "name: sim\n");
         EXPECT_EQ(found[1].metadata.at("version"), "1.2.3");
         ASSERT_TRUE(report.statistics.has_value());
-        EXPECT_EQ(report.statistics->metadataCount, 2u);
+        EXPECT_EQ(report.statistics->metadataCount, 3u);
+        // The file ends with the drops so far: every topic it holds, and the ones refused.
+        EXPECT_EQ(found[2].name, "drops");
+        EXPECT_EQ(found[2].metadata.at("/livox/imu"), "0");
+        EXPECT_EQ(found[2].metadata.at("messages_lost"), "0");
     }
+    const auto last = summarizeLog(options.directory + "/" + files.back());
+    ASSERT_TRUE(last.hasDropRecord);
+    EXPECT_EQ(last.drops.at("/camera/image_raw"), "20");  // the fourth close: 4 x 5
 }
 
 TEST(Recorder, SplitsBySizeWithoutLosingOrRepeatingAMessage) {

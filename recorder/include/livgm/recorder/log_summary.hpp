@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,18 @@ struct TopicSummary {
     int64_t largestGapNs = 0;    // between consecutive stamps
     int64_t largestGapAtNs = 0;  // the stamp that ends that gap
     double rateHz() const;
+
+    // Where the stream was not what it usually is: gaps well past the usual period, stamps
+    // that go backwards, and stretches where the rate fell below half of the usual.
+    struct Anomaly {
+        enum class Kind { Gap, TimeBackwards, RateDrop } kind;
+        int64_t startNs = 0;
+        int64_t endNs = 0;
+        double rateHz = 0;  // RateDrop: the rate over the stretch
+    };
+    int64_t usualPeriodNs = 0;       // the median period between consecutive stamps
+    std::vector<Anomaly> anomalies;  // in time order, at most kMaxAnomalies
+    uint64_t moreAnomalies = 0;      // left out past that
 };
 
 // What the status topic of a device said over the log: its last counters and the moments its
@@ -42,11 +55,20 @@ struct DeviceHealth {
 struct LogSummary {
     std::string path;
     ScanReport scan;
-    std::vector<TopicSummary> topics;  // in channel order
+    std::vector<TopicSummary> topics;   // in channel order
     std::vector<DeviceHealth> devices;  // one per status topic
     // Set when the file's Statistics disagree with what was read (a writer bug or damage).
     std::string statisticsMismatch;
+    // What the recorder dropped before writing (queue full, disk too slow), from the "drops"
+    // Metadata record it writes when it closes a file: totals for the session so far.
+    bool hasDropRecord = false;
+    std::map<std::string, std::string> drops;
 };
+
+inline constexpr size_t kMaxAnomalies = 20;
+
+// Finds the anomalies of one topic from its stamps in file order (needs about 10 or more).
+void findAnomalies(const std::vector<int64_t>& stamps, TopicSummary& topic);
 
 LogSummary summarizeLog(const std::string& path);
 

@@ -37,6 +37,8 @@ class LogWriter {
 
     // Encodes the message as CDR; the first message of a topic adds its schema and channel.
     core::Status write(const core::Message& message);
+    // Into the current file only.
+    core::Status addMetadata(const MetadataRecord& m) { return writer_->addMetadata(m); }
     core::Status flushChunk() { return writer_->flushChunk(); }
     size_t openChunkBytes() const { return writer_->openChunkBytes(); }
     core::Status close() { return writer_->close(); }

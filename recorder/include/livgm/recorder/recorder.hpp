@@ -39,6 +39,10 @@ struct RecorderOptions {
     uint64_t minFreeBytes = 0;
     // How a file is created; the default makes a new POSIX file. Tests put faulty disks here.
     OpenLogFile openFile;
+    // Messages the queue in front of the recorder refused, per topic (the bus counts them).
+    // Each file ends with them in a "drops" Metadata record, so the log itself says what it
+    // is missing.
+    std::function<std::map<std::string, uint64_t>()> queueDrops;
 };
 
 struct RecorderCounters {
@@ -77,6 +81,8 @@ class Recorder {
     core::Status checkFreeSpace();
     void stopWriting(const std::string& reason, const core::Status& error);
     void publishCounters();
+    core::Status closeFile();
+    core::Status writeDropRecord();
 
     RecorderOptions options_;
     std::shared_ptr<core::MessageQueue> queue_;
