@@ -1,3 +1,5 @@
 # Benchmarks report speed as a ratio to a reference rate or a baseline measured in the same run.
 add_executable(livox_decode_bench livox_decode_bench.cpp)
 target_link_libraries(livox_decode_bench PRIVATE livgm_drivers benchmark::benchmark)
+add_executable(recorder_throughput recorder_throughput.cpp)
+target_link_libraries(recorder_throughput PRIVATE livgm_recorder CLI11::CLI11 spdlog::spdlog)

@@ -4,6 +4,7 @@ add_library(livgm_core STATIC
     src/config_map.cpp
     src/unit_text.cpp
     src/json_writer.cpp
+    src/memory_policy.cpp
     src/messages.cpp
     src/rig_description.cpp
     src/stamp.cpp

@@ -7,9 +7,11 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "livgm/core/memory_policy.hpp"
 #include "livgm/version.hpp"
 
 int main(int argc, char** argv) {
+    livgm::core::keepLargeBuffersInHeap();
     CLI::App app{"livgm " LIVGM_VERSION
                  " - host software of the LIV-GaussMap handheld LiDAR-inertial-visual rig"};
     app.set_version_flag("--version", LIVGM_VERSION);
@@ -22,7 +24,8 @@ int main(int argc, char** argv) {
     log->require_subcommand(1);
     auto* info = log->add_subcommand("info", "Summarise an MCAP log: topics, rates, gaps, health");
     commands[info] = livgm::apps::addLogInfoCommand(*info);
-    auto* recover = log->add_subcommand("recover", "Rewrite a damaged log as a valid, indexed MCAP");
+    auto* recover =
+        log->add_subcommand("recover", "Rewrite a damaged log as a valid, indexed MCAP");
     commands[recover] = livgm::apps::addLogRecoverCommand(*recover);
 
     auto* sim = app.add_subcommand("sim", "Simulated devices and worlds");

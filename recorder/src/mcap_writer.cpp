@@ -252,7 +252,7 @@ Status McapWriter::flushChunk() {
     index.messageIndexLength = out.size() - index.chunkLength;
     if (auto s = writeBytes(out); !s.isOk()) return s;
     if (options_.sync == SyncPolicy::EveryChunk) {
-        if (auto s = file_->sync(); !s.isOk()) return s;
+        if (auto s = file_->syncSoon(); !s.isOk()) return s;
     }
 
     // The statistics count what is on disk, so a chunk lost to a full disk is not in them.

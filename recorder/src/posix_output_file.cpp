@@ -3,7 +3,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
+#include <thread>
+#include <utility>
 
 #include "livgm/recorder/output_file.hpp"
 
@@ -31,6 +35,7 @@ class PosixOutputFile final : public OutputFile {
   public:
     PosixOutputFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
     ~PosixOutputFile() override {
+        stopSyncer();
         if (fd_ >= 0) ::close(fd_);
     }
 
@@ -43,7 +48,20 @@ class PosixOutputFile final : public OutputFile {
         }
         return Status::ok();
     }
-    Status sync() override { return ::fsync(fd_) == 0 ? Status::ok() : failure("fsync of"); }
+    Status sync() override {
+        if (Status s = takeSyncerError(); !s.isOk()) return s;
+        return ::fsync(fd_) == 0 ? Status::ok() : failure("fsync of");
+    }
+    Status syncSoon() override {
+        if (Status s = takeSyncerError(); !s.isOk()) return s;
+        {
+            std::lock_guard lock(syncMutex_);
+            syncRequested_ = true;  // requests while one runs merge into the next
+        }
+        if (!syncer_.joinable()) syncer_ = std::thread([this] { runSyncer(); });
+        syncWanted_.notify_one();
+        return Status::ok();
+    }
     Status truncate(uint64_t size) override {
         if (::ftruncate(fd_, static_cast<off_t>(size)) != 0) return failure("truncating");
         if (::lseek(fd_, static_cast<off_t>(size), SEEK_SET) < 0) return failure("seeking in");
@@ -51,6 +69,12 @@ class PosixOutputFile final : public OutputFile {
     }
     Status close() override {
         if (fd_ < 0) return Status::ok();
+        stopSyncer();
+        if (Status s = takeSyncerError(); !s.isOk()) {
+            ::close(fd_);
+            fd_ = -1;
+            return s;
+        }
         const int result = ::close(fd_);
         fd_ = -1;
         return result == 0 ? Status::ok() : failure("closing");
@@ -60,8 +84,45 @@ class PosixOutputFile final : public OutputFile {
   private:
     Status failure(const char* what) const { return fileError(what, path_, errno); }
 
+    // One thread per file runs fdatasync when asked: the writer never waits for the disk
+    // to flush, and the disk is never more than one flush behind the writer.
+    void runSyncer() {
+        std::unique_lock lock(syncMutex_);
+        for (;;) {
+            syncWanted_.wait(lock, [&] { return syncRequested_ || stopSyncer_; });
+            if (!syncRequested_) return;
+            syncRequested_ = false;
+            lock.unlock();
+            const int result = ::fdatasync(fd_);
+            const int error = errno;
+            lock.lock();
+            if (result != 0 && syncError_ == 0) syncError_ = error;
+        }
+    }
+    void stopSyncer() {
+        if (!syncer_.joinable()) return;
+        {
+            std::lock_guard lock(syncMutex_);
+            stopSyncer_ = true;
+        }
+        syncWanted_.notify_one();
+        syncer_.join();
+    }
+    Status takeSyncerError() {
+        std::lock_guard lock(syncMutex_);
+        if (syncError_ == 0) return Status::ok();
+        const int error = std::exchange(syncError_, 0);
+        return fileError("fdatasync of", path_, error);
+    }
+
     int fd_;
     std::string path_;
+    std::thread syncer_;
+    std::mutex syncMutex_;
+    std::condition_variable syncWanted_;
+    bool syncRequested_ = false;
+    bool stopSyncer_ = false;
+    int syncError_ = 0;
 };
 
 }  // namespace

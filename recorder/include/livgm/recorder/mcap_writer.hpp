@@ -18,9 +18,11 @@ namespace livgm::recorder {
 // When the writer asks the kernel to put the file on the storage device. A chunk in the page
 // cache is lost in a power cut; a chunk that was synced is not.
 enum class SyncPolicy {
-    EveryChunk,  // fsync after each chunk: a power cut loses at most the open chunk
-    OnClose,     // fsync once at the end: the least disk traffic, a power cut may lose more
-    Never,       // leave it to the kernel (benchmarks, throw-away logs)
+    // fsync after each chunk, in the background: a power cut loses the open chunk and at
+    // most the chunk whose flush was under way.
+    EveryChunk,
+    OnClose,  // fsync once at the end: the least disk traffic, a power cut may lose more
+    Never,    // leave it to the kernel (benchmarks, throw-away logs)
 };
 const char* toString(SyncPolicy policy);
 bool syncPolicyFromName(const std::string& name, SyncPolicy& out);

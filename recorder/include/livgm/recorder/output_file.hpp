@@ -17,8 +17,12 @@ class OutputFile {
     virtual ~OutputFile() = default;
     // Writes every byte or fails; after a failure part of the bytes may be on disk.
     virtual core::Status write(std::span<const uint8_t> bytes) = 0;
-    // Pushes what was written to the storage device (fsync).
+    // Pushes what was written to the storage device (fsync), and waits for it.
     virtual core::Status sync() = 0;
+    // Starts pushing what was written so far to the device and returns at once, so the next
+    // chunk is written while the disk flushes the last one. A failure is returned by a later
+    // call. The default waits.
+    virtual core::Status syncSoon() { return sync(); }
     // Cuts the file back to `size` bytes: how a writer takes back a half-written record.
     virtual core::Status truncate(uint64_t size) = 0;
     virtual core::Status close() = 0;
