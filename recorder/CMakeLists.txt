@@ -2,6 +2,7 @@
 # It links core only: it never sees a driver (DESIGN.md §2).
 add_library(livgm_recorder STATIC
     src/cdr_reader.cpp
+    src/chunk_pipeline.cpp
     src/compression.cpp
     src/log_recovery.cpp
     src/log_summary.cpp

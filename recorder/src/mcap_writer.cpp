@@ -2,6 +2,7 @@
 #include "livgm/recorder/mcap_writer.hpp"
 
 #include "byte_io.hpp"
+#include "chunk_pipeline.hpp"
 #include "compression.hpp"
 #include "crc32.hpp"
 
@@ -110,6 +111,7 @@ bool syncPolicyFromName(const std::string& name, SyncPolicy& out) {
 }
 
 // A writer dropped without close() leaves what a crash would: a readable, truncated file.
+McapWriter::McapWriter() = default;
 McapWriter::~McapWriter() = default;
 
 Status McapWriter::open(const std::string& path, const McapWriterOptions& options) {
@@ -123,6 +125,9 @@ Status McapWriter::open(std::unique_ptr<OutputFile> file, const McapWriterOption
     if (file_) return Status(StatusCode::Internal, "McapWriter::open called twice");
     file_ = std::move(file);
     options_ = options;
+    pipeline_ = std::make_unique<ChunkPipeline>(options.compressionThreads, options.compression,
+                                                options.zstdLevel);
+    open_ = std::make_unique<ChunkJob>();
     if (auto s = writeBytes(kMcapMagic); !s.isOk()) return s;
     std::vector<uint8_t> header;
     ByteWriter w(header);
@@ -134,11 +139,15 @@ Status McapWriter::open(std::unique_ptr<OutputFile> file, const McapWriterOption
 // All or nothing: a write that fails part-way (disk full) is cut back off the file, so the file
 // still ends on a record boundary and close() can finish it with what was written before.
 Status McapWriter::writeBytes(std::span<const uint8_t> bytes) {
+    return writeBytes(bytes, crc32Update(0, bytes));
+}
+
+Status McapWriter::writeBytes(std::span<const uint8_t> bytes, uint32_t bytesCrc) {
     if (Status s = file_->write(bytes); !s.isOk()) {
         (void)file_->truncate(offset_);
         return s;
     }
-    crc_ = crc32Update(crc_, bytes);
+    crc_ = static_cast<uint32_t>(crc32_combine(crc_, bytesCrc, static_cast<z_off_t>(bytes.size())));
     offset_ += bytes.size();
     return Status::ok();
 }
@@ -191,15 +200,16 @@ Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime
     }
     // A full chunk goes out before the message joins a new one: write() either accepts the
     // message or leaves everything as it was.
-    if (chunk_.size() >= options_.chunkSize) {
+    if (open_->records.size() >= options_.chunkSize) {
         if (auto s = flushChunk(); !s.isOk()) return s;
     }
-    if (chunkMessageIndex_.empty()) chunkStart_ = logTime, chunkEnd_ = logTime;
-    chunkStart_ = std::min(chunkStart_, logTime);
-    chunkEnd_ = std::max(chunkEnd_, logTime);
-    chunkMessageIndex_[channelId].emplace_back(logTime, chunk_.size());
+    ChunkJob& chunk = *open_;
+    if (chunk.messages == 0) chunk.startTime = logTime, chunk.endTime = logTime;
+    chunk.startTime = std::min(chunk.startTime, logTime);
+    chunk.endTime = std::max(chunk.endTime, logTime);
+    chunk.messageIndex[channelId].emplace_back(logTime, chunk.records.size());
 
-    ByteWriter w(chunk_);
+    ByteWriter w(chunk.records);
     w.put<uint8_t>(static_cast<uint8_t>(Opcode::Message));
     w.put<uint64_t>(2 + 4 + 8 + 8 + data.size());
     w.put<uint16_t>(channelId);
@@ -207,81 +217,87 @@ Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime
     w.put<uint64_t>(logTime);
     w.put<uint64_t>(publishTime);
     w.bytes(data);
-
-    ++chunkMessages_;
+    ++chunk.messages;
     return Status::ok();
 }
 
+size_t McapWriter::openChunkBytes() const { return open_ ? open_->records.size() : 0; }
+
+uint64_t McapWriter::pendingMessages() const {
+    return (open_ ? open_->messages : 0) + (pipeline_ ? pipeline_->messagesInFlight() : 0);
+}
+
+uint64_t McapWriter::bytesPending() const {
+    return openChunkBytes() + (pipeline_ ? pipeline_->bytesInFlight() : 0);
+}
+
 Status McapWriter::flushChunk() {
-    if (chunkMessageIndex_.empty()) return Status::ok();
-    auto compressed = compress(options_.compression, chunk_, options_.zstdLevel);
-    if (!compressed.isOk()) return compressed.status();
+    if (open_->messages > 0) {
+        pipeline_->submit(std::move(open_));
+        open_ = std::make_unique<ChunkJob>();
+        open_->records.reserve(options_.chunkSize + options_.chunkSize / 4);
+    }
+    // Write what is built; wait only when too many chunks are waiting (memory stays bounded).
+    const size_t maxWaiting = static_cast<size_t>(options_.compressionThreads) + 1;
+    for (;;) {
+        auto job = pipeline_->takeOldest(pipeline_->inFlight() > maxWaiting);
+        if (!job) return Status::ok();
+        if (Status s = writeChunk(*job); !s.isOk()) return s;
+    }
+}
 
+Status McapWriter::writeChunk(ChunkJob& job) {
+    if (!job.status.isOk()) {
+        lostMessages_ += job.messages;
+        return job.status;
+    }
     ChunkIndexRecord index;
-    index.messageStartTime = chunkStart_;
-    index.messageEndTime = chunkEnd_;
+    index.messageStartTime = job.startTime;
+    index.messageEndTime = job.endTime;
     index.chunkStartOffset = offset_;
+    index.chunkLength = job.chunkLength;
+    for (const auto& [channelId, at] : job.indexOffsets) {
+        index.messageIndexOffsets[channelId] = offset_ + at;
+    }
+    index.messageIndexLength = job.bytes.size() - job.chunkLength;
     index.compression = compressionName(options_.compression);
-    index.compressedSize = compressed->size();
-    index.uncompressedSize = chunk_.size();
-
-    std::vector<uint8_t> content;
-    ByteWriter w(content);
-    w.put<uint64_t>(chunkStart_);
-    w.put<uint64_t>(chunkEnd_);
-    w.put<uint64_t>(chunk_.size());
-    w.put<uint32_t>(crc32Update(0, chunk_));
-    w.string(index.compression);
-    w.put<uint64_t>(compressed->size());
-    w.bytes(*compressed);
-
+    index.compressedSize = job.compressedSize;
+    index.uncompressedSize = job.uncompressedSize;
     // The chunk and its message indexes go out in one write, so a crash between them cannot
     // leave a chunk whose index is missing.
-    std::vector<uint8_t> out;
-    appendRecord(out, Opcode::Chunk, content);
-    index.chunkLength = out.size();
-    for (const auto& [channelId, entries] : chunkMessageIndex_) {
-        index.messageIndexOffsets[channelId] = offset_ + out.size();
-        std::vector<uint8_t> mi;
-        ByteWriter m(mi);
-        m.put<uint16_t>(channelId);
-        m.put<uint32_t>(static_cast<uint32_t>(entries.size() * 16));
-        for (const auto& [time, at] : entries) m.put<uint64_t>(time), m.put<uint64_t>(at);
-        appendRecord(out, Opcode::MessageIndex, mi);
+    if (auto s = writeBytes(job.bytes, job.bytesCrc); !s.isOk()) {
+        lostMessages_ += job.messages;
+        return s;
     }
-    index.messageIndexLength = out.size() - index.chunkLength;
-    if (auto s = writeBytes(out); !s.isOk()) return s;
     if (options_.sync == SyncPolicy::EveryChunk) {
         if (auto s = file_->syncSoon(); !s.isOk()) return s;
     }
 
     // The statistics count what is on disk, so a chunk lost to a full disk is not in them.
     if (statistics_.messageCount == 0) {
-        statistics_.messageStartTime = chunkStart_, statistics_.messageEndTime = chunkEnd_;
+        statistics_.messageStartTime = job.startTime, statistics_.messageEndTime = job.endTime;
     }
-    statistics_.messageStartTime = std::min(statistics_.messageStartTime, chunkStart_);
-    statistics_.messageEndTime = std::max(statistics_.messageEndTime, chunkEnd_);
-    statistics_.messageCount += chunkMessages_;
-    for (const auto& [channelId, entries] : chunkMessageIndex_) {
+    statistics_.messageStartTime = std::min(statistics_.messageStartTime, job.startTime);
+    statistics_.messageEndTime = std::max(statistics_.messageEndTime, job.endTime);
+    statistics_.messageCount += job.messages;
+    for (const auto& [channelId, entries] : job.messageIndex) {
         statistics_.channelMessageCounts[channelId] += entries.size();
     }
     chunkIndexes_.push_back(std::move(index));
     ++statistics_.chunkCount;
-    chunk_.clear();
-    chunkMessageIndex_.clear();
-    chunkMessages_ = 0;
     return Status::ok();
 }
 
 Status McapWriter::close() {
     if (!file_) return Status::ok();
-    // A chunk that cannot be written (disk full) is given up so that what is already on disk
-    // still gets its summary: the file stays valid and indexed.
-    Status lastChunk = flushChunk();
-    lostMessages_ += chunkMessages_;
-    chunk_.clear();
-    chunkMessageIndex_.clear();
-    chunkMessages_ = 0;
+    // Every chunk is written that can be. One that cannot (disk full) is given up, so that
+    // what is already on disk still gets its summary: the file stays valid and indexed.
+    Status lastChunk = Status::ok();
+    if (open_->messages > 0) pipeline_->submit(std::move(open_));
+    open_ = std::make_unique<ChunkJob>();
+    while (auto job = pipeline_->takeOldest(true)) {
+        if (Status s = writeChunk(*job); !s.isOk() && lastChunk.isOk()) lastChunk = s;
+    }
 
     std::vector<uint8_t> dataEnd;
     ByteWriter(dataEnd).put<uint32_t>(crc_);
@@ -337,6 +353,7 @@ Status McapWriter::finishFile(Status status) {
     }
     if (Status s = file_->close(); !s.isOk() && status.isOk()) status = s;
     file_.reset();
+    pipeline_.reset();
     return status;
 }
 

@@ -92,8 +92,8 @@ Status Recorder::checkFreeSpace() {
 
 Status Recorder::splitIfDue(const core::Message& message) {
     const core::Stamp receive = message.header().receiveTime;
-    const bool sizeDue =
-        options_.maxFileBytes > 0 && writer_.bytesWritten() >= options_.maxFileBytes;
+    const bool sizeDue = options_.maxFileBytes > 0 &&
+                         writer_.bytesWritten() + writer_.bytesPending() >= options_.maxFileBytes;
     const bool timeDue = options_.maxFileDuration.count() > 0 && fileHasMessages_ &&
                          receive - fileFirstReceive_ >= options_.maxFileDuration;
     if (sizeDue || timeDue) {

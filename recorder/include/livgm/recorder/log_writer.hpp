@@ -45,6 +45,7 @@ class LogWriter {
 
     // Of the current file, and of every file.
     uint64_t bytesWritten() const { return writer_->bytesWritten(); }
+    uint64_t bytesPending() const { return writer_->bytesPending(); }
     uint64_t totalBytesWritten() const { return bytesBefore_ + writer_->bytesWritten(); }
     // Of every file: accepted messages whose chunk a failing disk never took.
     uint64_t lostMessages() const { return lostBefore_ + writer_->lostMessages(); }

@@ -15,6 +15,9 @@
 
 namespace livgm::recorder {
 
+struct ChunkJob;
+class ChunkPipeline;
+
 // When the writer asks the kernel to put the file on the storage device. A chunk in the page
 // cache is lost in a power cut; a chunk that was synced is not.
 enum class SyncPolicy {
@@ -36,12 +39,15 @@ struct McapWriterOptions {
     size_t chunkSize = 4 * 1024 * 1024;
     int zstdLevel = 1;  // fast: the recorder must keep up with the sensors on 2 cores
     SyncPolicy sync = SyncPolicy::EveryChunk;
+    // Threads that compress chunks while the next one fills (0: compress on the caller's
+    // thread). A crash loses the chunks still being compressed too: a few milliseconds.
+    int compressionThreads = 2;
 };
 
 // Thread-bound: one thread writes a file.
 class McapWriter {
   public:
-    McapWriter() = default;
+    McapWriter();
     McapWriter(const McapWriter&) = delete;
     McapWriter& operator=(const McapWriter&) = delete;
     ~McapWriter();
@@ -65,21 +71,26 @@ class McapWriter {
     // Closes the open chunk (compresses it and writes it with its message indexes).
     core::Status flushChunk();
     // Bytes of messages waiting in the open chunk.
-    size_t openChunkBytes() const { return chunk_.size(); }
+    size_t openChunkBytes() const;
 
     // Writes the last chunk, Data End, the summary and the footer, and closes the file.
     core::Status close();
 
     bool isOpen() const { return file_ != nullptr; }
     uint64_t bytesWritten() const { return offset_; }
+    // Bytes on their way into the file: the open chunk and the chunks being compressed,
+    // counted uncompressed until they are.
+    uint64_t bytesPending() const;
     // Messages in chunks on disk, and those of the open chunk still waiting.
     uint64_t messageCount() const { return statistics_.messageCount; }
-    uint64_t pendingMessages() const { return chunkMessages_; }
+    uint64_t pendingMessages() const;
     // Messages accepted by write() whose chunk could never be written (close after a failure).
     uint64_t lostMessages() const { return lostMessages_; }
 
   private:
     core::Status writeBytes(std::span<const uint8_t> bytes);
+    core::Status writeBytes(std::span<const uint8_t> bytes, uint32_t bytesCrc);
+    core::Status writeChunk(ChunkJob& job);
     core::Status writeRecord(Opcode opcode, std::span<const uint8_t> content);
     core::Status finishFile(core::Status status);
 
@@ -93,12 +104,8 @@ class McapWriter {
     std::vector<ChunkIndexRecord> chunkIndexes_;
     std::vector<MetadataIndexRecord> metadataIndexes_;
 
-    // The open chunk: its records, their per-channel index and the time span they cover.
-    std::vector<uint8_t> chunk_;
-    std::map<uint16_t, std::vector<std::pair<uint64_t, uint64_t>>> chunkMessageIndex_;
-    uint64_t chunkStart_ = 0;
-    uint64_t chunkEnd_ = 0;
-    uint64_t chunkMessages_ = 0;
+    std::unique_ptr<ChunkJob> open_;  // the chunk being filled
+    std::unique_ptr<ChunkPipeline> pipeline_;
     uint64_t lostMessages_ = 0;
 };
 
