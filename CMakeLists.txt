@@ -19,6 +19,7 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(drivers)
 add_subdirectory(recorder)
+add_subdirectory(mapping)
 add_subdirectory(apps)
 
 if(LIVGM_BUILD_BENCH)

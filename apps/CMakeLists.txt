@@ -2,6 +2,8 @@
 configure_file(livgm/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm/version.hpp)
 add_executable(livgm
     livgm/main.cpp
+    livgm/eval_traj_command.cpp
+    livgm/lio_command.cpp
     livgm/log_info_command.cpp
     livgm/log_recover_command.cpp
     livgm/record_command.cpp
@@ -13,4 +15,4 @@ add_executable(livgm
     livgm/sim_world_command.cpp
 )
 target_include_directories(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_sim CLI11::CLI11 spdlog::spdlog Eigen3::Eigen ZLIB::ZLIB)
+target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_mapping livgm_sim CLI11::CLI11 spdlog::spdlog Eigen3::Eigen ZLIB::ZLIB)

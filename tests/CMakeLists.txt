@@ -16,6 +16,17 @@ add_test(NAME sim_world_sessions
 # that record it take turns.
 set_tests_properties(cli_bad_input_and_help PROPERTIES RESOURCE_LOCK sim_rig_ports)
 
+# The LIO: synthetic 60 s sessions made once (a fixture), then the accuracy and robustness tests.
+add_test(NAME lio_sessions
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_sessions.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/lio)
+set_tests_properties(lio_sessions PROPERTIES FIXTURES_SETUP lio_sessions)
+add_executable(lio_robustness_test integration/lio_robustness_test.cpp)
+target_link_libraries(lio_robustness_test PRIVATE livgm_mapping GTest::gtest)
+add_test(NAME lio_robustness
+    COMMAND lio_robustness_test ${CMAKE_CURRENT_BINARY_DIR}/work/lio/room.session)
+set_tests_properties(lio_robustness PROPERTIES FIXTURES_REQUIRED lio_sessions)
+
 find_program(NODE node)
 if(NOT NODE)
     message(WARNING "node not found: the interop tests are not registered (run scripts/bootstrap)")
@@ -34,6 +45,10 @@ add_test(NAME livox_faults_end_to_end
 add_test(NAME log_recover_cut_files
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/log_recover_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/log_recover)
+add_test(NAME lio_accuracy
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_accuracy.sh $<TARGET_FILE:livgm>
+            ${CMAKE_CURRENT_BINARY_DIR}/work/lio)
+set_tests_properties(lio_accuracy PROPERTIES FIXTURES_REQUIRED lio_sessions)
 add_test(NAME record_faults
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_faults.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_faults)

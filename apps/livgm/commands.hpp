@@ -16,5 +16,7 @@ Command addLogRecoverCommand(CLI::App& app);
 Command addSimAviaCommand(CLI::App& app);
 Command addSimWorldCommand(CLI::App& app);
 Command addSimExportCommand(CLI::App& app);
+Command addEvalTrajCommand(CLI::App& app);
+Command addLioCommand(CLI::App& app);
 
 }  // namespace livgm::apps

@@ -39,6 +39,15 @@ int main(int argc, char** argv) {
         "export", "Write a session in open formats: scans, IMU CSV, PNG images, poses");
     commands[exportCommand] = livgm::apps::addSimExportCommand(*exportCommand);
 
+    auto* lio =
+        app.add_subcommand("lio", "LiDAR-inertial odometry over a session: trajectory, planes");
+    commands[lio] = livgm::apps::addLioCommand(*lio);
+    auto* eval = app.add_subcommand("eval", "Evaluate mapping results against ground truth");
+    eval->require_subcommand(1);
+    auto* traj = eval->add_subcommand(
+        "traj", "Trajectory error: ATE after alignment, error from the initial pose, RPE");
+    commands[traj] = livgm::apps::addEvalTrajCommand(*traj);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

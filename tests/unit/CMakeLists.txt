@@ -35,3 +35,7 @@ livgm_unit_tests(livgm_livox_link_tests
     SOURCES ../integration/livox_link_test.cpp
     LIBS livgm_drivers livgm_sim Eigen3::Eigen
     LABELS realtime)
+
+livgm_unit_tests(livgm_mapping_tests
+    SOURCES mapping/trajectory_error_test.cpp mapping/voxel_map_test.cpp
+    LIBS livgm_mapping)

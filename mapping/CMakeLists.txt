@@ -1,0 +1,13 @@
+# mapping: the LIO, its voxel map and the evaluation. It uses core; mapping/log is the one part
+# that reads logs through the recorder (DESIGN.md §2, checked by tests/integration/module_boundaries.sh).
+add_library(livgm_mapping STATIC
+    eval/trajectory_error.cpp
+    eval/tum_trajectory.cpp
+    log/session_reader.cpp
+    lio/ieskf.cpp
+    lio/lidar_inertial_odometry.cpp
+    voxelmap/plane_ply.cpp
+    voxelmap/voxel_map.cpp
+)
+target_include_directories(livgm_mapping PUBLIC include)
+target_link_libraries(livgm_mapping PUBLIC livgm_core Eigen3::Eigen PRIVATE livgm_recorder)

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// LidarInertialOdometry: the LIO of the rig (paper §III-A). IMU samples drive the filter
+// forward; each scan is undistorted by its per-point times, matched against the voxel map's
+// planes in an iterated update, and then added to the map. It takes core messages one at a
+// time, so a live bus and a log feed it the same way.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <deque>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "livgm/core/messages.hpp"
+#include "livgm/mapping/eval/tum_trajectory.hpp"
+#include "livgm/mapping/lio/ieskf.hpp"
+#include "livgm/mapping/voxelmap/voxel_map.hpp"
+
+namespace livgm::mapping {
+
+struct LioConfig {
+    VoxelMapConfig map;
+    ImuNoise imu;
+    double rangeSigmaM = 0.02;      // LiDAR range noise (standard deviation)
+    double bearingSigmaDeg = 0.05;  // LiDAR bearing noise (standard deviation, degrees)
+    double blindM = 0.3;            // points nearer than this are the rig itself
+    double downsampleM = 0.2;       // one point per cell of this size enters the update
+    int maxIterations = 5;
+    double initSeconds = 0.5;       // of IMU data averaged for gravity and gyro bias
+    double maxImuGapS = 0.05;       // a longer gap between IMU samples is reported
+    double degenerateBelow = 0.02;  // position conditioning under this marks a scan degenerate
+    int evictEvery = 20;            // scans between local-map evictions
+    Eigen::Isometry3d imuFromLidar = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d bodyFromImu = Eigen::Isometry3d::Identity();
+    std::string lidarTopic = "/livox/lidar";
+    std::string imuTopic = "/livox/imu";
+};
+
+struct ScanStats {
+    int64_t stampNs = 0;  // of the pose: the end of the scan
+    double seconds = 0;   // processing time
+    size_t pointsIn = 0;
+    size_t pointsUsed = 0;  // matched to a plane in the last iteration
+    int iterations = 0;
+    double positionConditioning = 0;
+    bool degenerate = false;
+};
+
+// What was skipped and why, with counts: never a silent drop.
+struct LioWarnings {
+    uint64_t emptyScans = 0;
+    uint64_t nanPoints = 0;
+    uint64_t imuGaps = 0;
+    uint64_t imuBackwards = 0;     // an IMU stamp not after the previous one
+    uint64_t scanBackwards = 0;    // a scan that starts before the previous one ended
+    uint64_t scansWithoutImu = 0;  // scans before the IMU could initialise the filter (a rig
+                                   // that started moving; a still start maps them)
+    uint64_t unmatchedScans = 0;   // scans with no point matched (kept on the IMU alone)
+};
+
+class LidarInertialOdometry {
+  public:
+    explicit LidarInertialOdometry(LioConfig config);
+
+    // Takes the message if it is the LiDAR or IMU topic; scans are processed as soon as the
+    // IMU has reached their end.
+    void consume(const core::Message& message);
+    void addImu(const core::Imu& imu);
+    void addScan(const core::PointCloud& scan);
+
+    // Body poses at the end of each processed scan, with their statistics.
+    const Trajectory& trajectory() const { return trajectory_; }
+    const std::vector<ScanStats>& scanStats() const { return stats_; }
+    const LioWarnings& warnings() const { return warnings_; }
+    const VoxelMap& map() const { return map_; }
+    bool initialised() const { return filter_.has_value(); }
+
+  private:
+    struct ImuSample {
+        int64_t stampNs;
+        Eigen::Vector3d accel, gyro;
+    };
+    // The IMU pose at one instant of the scan, for undistortion.
+    struct PoseAt {
+        int64_t stampNs;
+        Eigen::Matrix3d rotation;
+        Eigen::Vector3d position, velocity, accelWorld, gyro;
+    };
+    void processReadyScans();
+    void initialise();
+    void processScan(const core::PointCloud& scan);
+    void insertAtInitialPose(const core::PointCloud& scan);
+    // The point, if it is finite (else counted) and beyond the blind distance.
+    std::optional<Eigen::Vector3d> usable(const core::LidarPoint& point);
+    static constexpr size_t kMaxWaitingScans = 30;
+    // How fast a hand-held rig may turn, move and change speed: what a gap in the IMU leaves
+    // unknown, per second of gap.
+    static constexpr double kGapRotationRate = 1.0;  // rad/s
+    static constexpr double kGapSpeed = 1.0;         // m/s
+    static constexpr double kGapAcceleration = 2.0;  // m/s^2
+    // Propagates the filter to `untilNs`, using and consuming the IMU samples up to it.
+    std::vector<PoseAt> propagateTo(int64_t untilNs);
+
+    LioConfig config_;
+    VoxelMap map_;
+    std::optional<Ieskf> filter_;
+    int64_t filterTimeNs_ = 0;
+    std::deque<ImuSample> imu_;
+    std::deque<core::PointCloud> scans_;
+    ImuSample lastImu_{};
+    bool haveImu_ = false;
+    int64_t lastScanEndNs_ = 0;
+    bool mapEmpty_ = true;
+    bool startedStill_ = false;
+    Trajectory trajectory_;
+    std::vector<ScanStats> stats_;
+    LioWarnings warnings_;
+};
+
+}  // namespace livgm::mapping

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+namespace livgm::mapping {
+namespace {
+
+Eigen::Vector3d toEigen(const core::Vector3& v) { return {v.x, v.y, v.z}; }
+
+struct CellHash {
+    size_t operator()(const Eigen::Vector3i& k) const {
+        return static_cast<size_t>((k.x() * 73856093) ^ (k.y() * 19349663) ^ (k.z() * 83492791));
+    }
+};
+
+// A scan point after undistortion, in the IMU frame at the end of the scan.
+struct ScanPoint {
+    Eigen::Vector3d imu;
+    Eigen::Matrix3d cov;  // in the IMU frame
+};
+
+}  // namespace
+
+LidarInertialOdometry::LidarInertialOdometry(LioConfig config)
+    : config_(std::move(config)), map_(config_.map) {}
+
+void LidarInertialOdometry::consume(const core::Message& message) {
+    if (message.topic == config_.imuTopic) {
+        if (const auto* imu = std::get_if<std::shared_ptr<const core::Imu>>(&message.payload)) {
+            addImu(**imu);
+        }
+    } else if (message.topic == config_.lidarTopic) {
+        if (const auto* cloud =
+                std::get_if<std::shared_ptr<const core::PointCloud>>(&message.payload)) {
+            addScan(**cloud);
+        }
+    }
+}
+
+void LidarInertialOdometry::addImu(const core::Imu& imu) {
+    const ImuSample s{imu.header.stamp.nanoseconds(), toEigen(imu.linearAcceleration),
+                      toEigen(imu.angularVelocity)};
+    if (!s.accel.allFinite() || !s.gyro.allFinite()) {
+        ++warnings_.imuGaps;  // a sample we cannot use is a gap in the IMU stream
+        return;
+    }
+    if (haveImu_ && s.stampNs <= lastImu_.stampNs) {
+        ++warnings_.imuBackwards;
+        return;
+    }
+    if (haveImu_ && (s.stampNs - lastImu_.stampNs) * 1e-9 > config_.maxImuGapS) ++warnings_.imuGaps;
+    imu_.push_back(s);
+    lastImu_ = s;
+    haveImu_ = true;
+    if (!filter_) initialise();
+    processReadyScans();
+}
+
+void LidarInertialOdometry::addScan(const core::PointCloud& scan) {
+    if (scan.points.empty()) {
+        ++warnings_.emptyScans;
+        return;
+    }
+    if (scan.header.stamp.nanoseconds() < lastScanEndNs_) {
+        ++warnings_.scanBackwards;
+        return;
+    }
+    uint32_t last = 0;
+    for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
+    lastScanEndNs_ = scan.header.stamp.nanoseconds() + last;
+    scans_.push_back(scan);
+    processReadyScans();
+}
+
+void LidarInertialOdometry::processReadyScans() {
+    while (!scans_.empty() && haveImu_) {
+        const core::PointCloud& scan = scans_.front();
+        uint32_t last = 0;
+        for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
+        const int64_t end = scan.header.stamp.nanoseconds() + last;
+        if (lastImu_.stampNs < end) return;  // wait for the IMU to cover the scan
+        if (!filter_) {
+            // Scans of the initialisation window wait for the filter, unless they pile up.
+            if (scans_.size() <= kMaxWaitingScans) return;
+            ++warnings_.scansWithoutImu;
+        } else if (end <= filterTimeNs_) {
+            // Taken while the IMU was initialising: if the rig stood still they are a good
+            // first map, seen from the initial pose.
+            if (startedStill_) {
+                insertAtInitialPose(scan);
+            } else {
+                ++warnings_.scansWithoutImu;
+            }
+        } else {
+            processScan(scan);
+        }
+        scans_.pop_front();
+    }
+}
+
+void LidarInertialOdometry::initialise() {
+    if (imu_.size() < 2 ||
+        (imu_.back().stampNs - imu_.front().stampNs) * 1e-9 < config_.initSeconds) {
+        return;
+    }
+    Eigen::Vector3d accel = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
+    for (const auto& s : imu_) accel += s.accel, gyro += s.gyro;
+    accel /= imu_.size(), gyro /= imu_.size();
+    double gyroSpread = 0;
+    for (const auto& s : imu_) gyroSpread = std::max(gyroSpread, (s.gyro - gyro).norm());
+
+    NavState x;
+    // At rest the accelerometer measures -gravity: it points up. Yaw is free; keep it zero.
+    x.rotation =
+        Eigen::Quaterniond::FromTwoVectors(accel, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    x.gravity = Eigen::Vector3d(0, 0, -accel.norm());
+    // A rig that turns while it starts gives no gyro bias; the filter finds it later.
+    double accelSpread = 0;
+    for (const auto& s : imu_) accelSpread = std::max(accelSpread, (s.accel - accel).norm());
+    const bool still = gyroSpread < 0.05 && accelSpread < 0.3;
+    startedStill_ = still;
+    if (still) x.gyroBias = gyro;
+    StateCov p = StateCov::Zero();
+    p.block<3, 3>(0, 0).diagonal() << 1e-3, 1e-3, 1e-6;  // tilt from gravity; yaw defines the world
+    p.block<3, 3>(3, 3).diagonal().setConstant(1e-6);    // the origin of the world
+    p.block<3, 3>(6, 6).diagonal().setConstant(still ? 1e-2 : 1.0);
+    p.block<3, 3>(9, 9).diagonal().setConstant(still ? 1e-6 : 1e-4);
+    p.block<3, 3>(12, 12).diagonal().setConstant(1e-4);
+    // Gravity's size and direction come from the accelerometer average; the filter refines
+    // them only a little, or it would trade tilt for gravity.
+    p.block<3, 3>(15, 15).diagonal().setConstant(1e-4);
+    filter_.emplace(x, p, config_.imu);
+    filterTimeNs_ = imu_.back().stampNs;
+    // The last sample starts the next propagation.
+    while (imu_.size() > 1) imu_.pop_front();
+}
+
+std::optional<Eigen::Vector3d> LidarInertialOdometry::usable(const core::LidarPoint& p) {
+    const Eigen::Vector3d lidar(p.x, p.y, p.z);
+    if (!lidar.allFinite()) {
+        ++warnings_.nanPoints;
+        return std::nullopt;
+    }
+    if (lidar.norm() < config_.blindM) return std::nullopt;
+    return lidar;
+}
+
+void LidarInertialOdometry::insertAtInitialPose(const core::PointCloud& scan) {
+    const NavState& x = filter_->state();
+    std::vector<UncertainPoint> world;
+    for (const auto& lp : scan.points) {
+        const auto point = usable(lp);
+        if (!point) continue;
+        const Eigen::Vector3d& lidar = *point;
+        const Eigen::Matrix3d r = x.rotation * config_.imuFromLidar.linear();
+        world.push_back(
+            {x.rotation * (config_.imuFromLidar * lidar) + x.position,
+             r * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
+                 r.transpose()});
+    }
+    map_.insert(world);
+    mapEmpty_ = world.empty() && mapEmpty_;
+}
+
+std::vector<LidarInertialOdometry::PoseAt> LidarInertialOdometry::propagateTo(int64_t untilNs) {
+    std::vector<PoseAt> poses;
+    const auto record = [&](const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro) {
+        const NavState& x = filter_->state();
+        poses.push_back({filterTimeNs_, x.rotation, x.position, x.velocity,
+                         x.rotation * (accel - x.accelBias) + x.gravity, gyro - x.gyroBias});
+    };
+    // imu_.front() is the sample at or just before filterTimeNs_.
+    ImuSample previous = imu_.front();
+    while (imu_.size() > 1 && imu_[1].stampNs <= untilNs) {
+        const ImuSample& next = imu_[1];
+        const Eigen::Vector3d accel = 0.5 * (previous.accel + next.accel);
+        const Eigen::Vector3d gyro = 0.5 * (previous.gyro + next.gyro);
+        record(accel, gyro);
+        const double dt = (next.stampNs - filterTimeNs_) * 1e-9;
+        filter_->predict(accel, gyro, dt);
+        if (next.stampNs - previous.stampNs > config_.maxImuGapS * 1e9) {
+            // Across a hole in the IMU stream the motion was guessed (the average of the samples
+            // either side): say how little that is known, so the scans can pull the pose back.
+            const double gap = (next.stampNs - previous.stampNs) * 1e-9;
+            filter_->inflate(kGapRotationRate * gap, kGapSpeed * gap, kGapAcceleration * gap);
+        }
+        filterTimeNs_ = next.stampNs;
+        previous = next;
+        imu_.pop_front();
+    }
+    record(previous.accel, previous.gyro);
+    if (untilNs > filterTimeNs_) {
+        const double dt = (untilNs - filterTimeNs_) * 1e-9;
+        filter_->predict(previous.accel, previous.gyro, dt);
+        // Past the last sample by more than a sample period: the IMU is behind or missing.
+        if (untilNs - previous.stampNs > config_.maxImuGapS * 1e9) {
+            filter_->inflate(kGapRotationRate * dt, kGapSpeed * dt, kGapAcceleration * dt);
+        }
+        filterTimeNs_ = untilNs;
+        record(previous.accel, previous.gyro);
+    }
+    return poses;
+}
+
+void LidarInertialOdometry::processScan(const core::PointCloud& scan) {
+    const auto started = std::chrono::steady_clock::now();
+    ScanStats stats;
+    const int64_t start = scan.header.stamp.nanoseconds();
+    uint32_t last = 0;
+    for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
+    const auto poses = propagateTo(start + last);
+    const NavState& end = filter_->state();
+    stats.stampNs = filterTimeNs_;
+
+    // Undistort every point into the IMU frame at the end of the scan, keeping one per cell.
+    std::vector<ScanPoint> points;
+    std::unordered_set<Eigen::Vector3i, CellHash> cells;
+    const Eigen::Matrix3d rIl = config_.imuFromLidar.linear();
+    size_t k = 0;
+    for (const auto& lp : scan.points) {
+        const auto point = usable(lp);
+        if (!point) continue;
+        const Eigen::Vector3d& lidar = *point;
+        ++stats.pointsIn;
+        const int64_t t = start + lp.offsetNs;
+        // Points come in time order; walk the poses along with them.
+        while (k + 1 < poses.size() && poses[k + 1].stampNs <= t) ++k;
+        while (k > 0 && poses[k].stampNs > t) --k;
+        const PoseAt& at = poses[k];
+        const double dt = (t - at.stampNs) * 1e-9;
+        const Eigen::Matrix3d r = at.rotation * expSo3(at.gyro * dt);
+        const Eigen::Vector3d p = at.position + at.velocity * dt + 0.5 * at.accelWorld * dt * dt;
+        const Eigen::Vector3d world = r * (config_.imuFromLidar * lidar) + p;
+        const Eigen::Vector3d imu = end.rotation.transpose() * (world - end.position);
+        const Eigen::Vector3i cell = (imu / config_.downsampleM).array().floor().cast<int>();
+        if (!cells.insert(cell).second) continue;
+        const Eigen::Matrix3d cov =
+            rIl * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
+            rIl.transpose();
+        points.push_back({imu, cov});
+    }
+
+    // World points with their covariance: the point's own and, through the pose's uncertainty,
+    // what the pose does not know (wide after an IMU gap, so that the match gates open).
+    const auto toWorld = [&](const NavState& x) {
+        const StateCov& p = filter_->covariance();
+        const Eigen::Matrix3d rotationCov = p.block<3, 3>(0, 0);
+        const Eigen::Matrix3d positionCov = p.block<3, 3>(3, 3);
+        std::vector<UncertainPoint> world;
+        world.reserve(points.size());
+        for (const auto& sp : points) {
+            const Eigen::Matrix3d j = -x.rotation * skewSymmetric(sp.imu);
+            world.push_back({x.rotation * sp.imu + x.position,
+                             x.rotation * sp.cov * x.rotation.transpose() +
+                                 j * rotationCov * j.transpose() + positionCov});
+        }
+        return world;
+    };
+    if (!mapEmpty_ && !points.empty()) {
+        const auto result = filter_->update(
+            [&](const NavState& x) {
+                std::vector<PlaneConstraint> constraints;
+                const auto world = toWorld(x);
+                for (size_t i = 0; i < world.size(); ++i) {
+                    if (const auto m = map_.match(world[i])) {
+                        constraints.push_back({points[i].imu, m->normal, m->mean, m->variance});
+                    }
+                }
+                return constraints;
+            },
+            config_.maxIterations);
+        stats.iterations = result.iterations;
+        stats.pointsUsed = result.constraints;
+        stats.positionConditioning = result.positionConditioning;
+        stats.degenerate =
+            result.constraints > 0 && result.positionConditioning < config_.degenerateBelow;
+        if (result.constraints == 0) ++warnings_.unmatchedScans;
+    }
+    // Into the map the points go with the pose's uncertainty too (VoxelMap does the same): a
+    // plane built while the pose was poorly known must not claim more than it knows.
+    map_.insert(toWorld(filter_->state()));
+    mapEmpty_ = false;
+    if (config_.evictEvery > 0 && stats_.size() % config_.evictEvery == 0) {
+        map_.evictFarFrom(filter_->state().position);
+    }
+
+    Eigen::Isometry3d worldFromImu = Eigen::Isometry3d::Identity();
+    worldFromImu.linear() = filter_->state().rotation;
+    worldFromImu.translation() = filter_->state().position;
+    trajectory_.push_back({filterTimeNs_, worldFromImu * config_.bodyFromImu.inverse()});
+    stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    stats_.push_back(stats);
+}
+
+}  // namespace livgm::mapping

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/mapping/log/session_reader.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "livgm/recorder/mcap_reader.hpp"
+#include "livgm/recorder/ros2_encoding.hpp"
+
+namespace livgm::mapping {
+
+core::Result<SessionReadReport> readSession(
+    const std::string& sessionDir, const std::set<std::string>& topics,
+    const std::function<void(const core::Message&)>& onMessage) {
+    SessionReadReport report;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(sessionDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("log_", 0) == 0 && entry.path().extension() == ".mcap") {
+            report.files.push_back(entry.path().string());
+        }
+    }
+    if (ec) {
+        return core::Status(core::StatusCode::NotFound,
+                            "cannot read the session folder " + sessionDir + ": " + ec.message());
+    }
+    if (report.files.empty()) {
+        return core::Status(core::StatusCode::NotFound,
+                            sessionDir +
+                                " holds no log_NNN.mcap: pass a session folder made by "
+                                "livgm record or livgm sim world");
+    }
+    std::sort(report.files.begin(), report.files.end());
+    for (const auto& file : report.files) {
+        std::map<uint16_t, std::string> schemaOf;                          // schema id -> name
+        std::map<uint16_t, std::pair<std::string, std::string>> channels;  // topic, schema
+        recorder::ScanCallbacks callbacks;
+        callbacks.onSchema = [&](const recorder::SchemaRecord& s) { schemaOf[s.id] = s.name; };
+        callbacks.onChannel = [&](const recorder::ChannelRecord& c) {
+            if (topics.count(c.topic)) channels[c.id] = {c.topic, schemaOf[c.schemaId]};
+        };
+        callbacks.onMessage = [&](const recorder::MessageView& m) {
+            const auto it = channels.find(m.channelId);
+            if (it == channels.end()) return;
+            const auto& [topic, schema] = it->second;
+            core::Message message{topic, {}};
+            if (schema == "sensor_msgs/msg/PointCloud2") {
+                auto cloud = recorder::decodePointCloud(m.data);
+                if (!cloud) return void(++report.undecodable);
+                message.payload = std::make_shared<const core::PointCloud>(std::move(*cloud));
+            } else if (schema == "sensor_msgs/msg/Imu") {
+                auto imu = recorder::decodeImu(m.data);
+                if (!imu) return void(++report.undecodable);
+                message.payload = std::make_shared<const core::Imu>(std::move(*imu));
+            } else {
+                return void(++report.undecodable);
+            }
+            ++report.messages;
+            onMessage(message);
+        };
+        const auto scan = recorder::scanMcapFile(file, callbacks);
+        if (scan.health != recorder::FileHealth::Complete) {
+            report.damage.push_back(file + ": " + recorder::toString(scan.health) + ": " +
+                                    scan.detail);
+        }
+    }
+    return report;
+}
+
+}  // namespace livgm::mapping

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "livgm/mapping/voxelmap/plane_ply.hpp"
+
+#include <cstdio>
+
+namespace livgm::mapping {
+
+core::Status writePlanesPly(const std::string& path, const std::vector<Plane>& planes) {
+    std::FILE* out = std::fopen(path.c_str(), "wb");
+    if (!out) return core::Status(core::StatusCode::IoError, "cannot create " + path);
+    std::string header = "ply\nformat binary_little_endian 1.0\ncomment livgm voxel map planes\n";
+    header += "element plane " + std::to_string(planes.size()) + "\n";
+    for (const char* name : {"x", "y", "z", "nx", "ny", "nz"}) {
+        header += std::string("property float ") + name + "\n";
+    }
+    for (int r = 0; r < 6; ++r) {
+        for (int c = r; c < 6; ++c) {
+            header += "property float c" + std::to_string(r) + std::to_string(c) + "\n";
+        }
+    }
+    header += "property uint point_count\nproperty uchar layer\nend_header\n";
+    std::fwrite(header.data(), 1, header.size(), out);
+    for (const auto& p : planes) {
+        float values[6 + 21];
+        int n = 0;
+        for (int i = 0; i < 3; ++i) values[n++] = static_cast<float>(p.mean(i));
+        for (int i = 0; i < 3; ++i) values[n++] = static_cast<float>(p.normal(i));
+        for (int r = 0; r < 6; ++r) {
+            for (int c = r; c < 6; ++c) values[n++] = static_cast<float>(p.cov(r, c));
+        }
+        const auto count = static_cast<uint32_t>(p.points);
+        const auto layer = static_cast<uint8_t>(p.layer);
+        std::fwrite(values, sizeof(float), n, out);
+        std::fwrite(&count, sizeof(count), 1, out);
+        std::fwrite(&layer, sizeof(layer), 1, out);
+    }
+    const bool ok = std::ferror(out) == 0;
+    if (std::fclose(out) != 0 || !ok) {
+        return core::Status(core::StatusCode::IoError, "cannot write " + path);
+    }
+    return core::Status::ok();
+}
+
+}  // namespace livgm::mapping

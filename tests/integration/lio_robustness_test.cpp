@@ -1,0 +1,106 @@
+// The LIO on a deliberately corrupted stream of a synthetic session: empty scans, NaN points,
+// a 0.3 s IMU gap, an IMU sample and a scan that go back in time. Each is skipped and counted,
+// and the trajectory neither jumps nor loses its accuracy.
+// Usage: lio_robustness_test SESSION_FILE (holding the session folder, see lio_sessions.sh)
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "livgm/mapping/eval/trajectory_error.hpp"
+#include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
+#include "livgm/mapping/log/session_reader.hpp"
+
+namespace livgm::mapping {
+namespace {
+
+std::string gSession;
+
+std::vector<core::Message> readMessages() {
+    std::vector<core::Message> messages;
+    auto report = readSession(gSession, {"/livox/lidar", "/livox/imu"},
+                              [&](const core::Message& m) { messages.push_back(m); });
+    EXPECT_TRUE(report.isOk()) << report.status().message();
+    return messages;
+}
+
+double largestStep(const Trajectory& t) {
+    double largest = 0;
+    for (size_t i = 1; i < t.size(); ++i) {
+        largest = std::max(largest, (t[i].pose.translation() - t[i - 1].pose.translation()).norm());
+    }
+    return largest;
+}
+
+TEST(LioRobustness, ACorruptedSessionIsSkippedAndCountedNeverACrashOrAJump) {
+    const auto messages = readMessages();
+    ASSERT_GT(messages.size(), 10000u);
+    const int64_t t0 = messages.front().header().stamp.nanoseconds();
+    const auto at = [&](double s) { return t0 + static_cast<int64_t>(s * 1e9); };
+
+    LidarInertialOdometry lio({});
+    uint64_t emptied = 0, nans = 0, scans = 0;
+    bool imuBackSent = false, scanBackSent = false;
+    std::optional<core::PointCloud> earlierScan;
+    for (const auto& m : messages) {
+        const int64_t t = m.header().stamp.nanoseconds();
+        if (const auto* imu = std::get_if<std::shared_ptr<const core::Imu>>(&m.payload)) {
+            if (t > at(20.0) && t < at(20.3)) continue;  // a 0.3 s hole in the IMU stream
+            lio.addImu(**imu);
+            if (!imuBackSent && t > at(30)) {
+                core::Imu back = **imu;
+                back.header.stamp = back.header.stamp - std::chrono::milliseconds(10);
+                lio.addImu(back);
+                imuBackSent = true;
+            }
+            continue;
+        }
+        const auto& cloud = *std::get<std::shared_ptr<const core::PointCloud>>(m.payload);
+        core::PointCloud scan = cloud;
+        ++scans;
+        if (scans % 40 == 0) {
+            scan.points.clear();
+            ++emptied;
+        } else if (scans % 10 == 0) {
+            for (size_t i = 0; i < scan.points.size(); i += 100) {
+                scan.points[i].x = std::numeric_limits<float>::quiet_NaN();
+                ++nans;
+            }
+        }
+        if (t > at(39) && !earlierScan) earlierScan = cloud;
+        lio.addScan(scan);
+        if (t > at(40) && earlierScan && !scanBackSent) {
+            lio.addScan(*earlierScan);  // a scan from a second ago, sent again
+            scanBackSent = true;
+        }
+    }
+    const auto& w = lio.warnings();
+    EXPECT_EQ(w.emptyScans, emptied);
+    EXPECT_EQ(w.nanPoints, nans);
+    EXPECT_GE(w.imuGaps, 1u);
+    EXPECT_EQ(w.imuBackwards, 1u);
+    EXPECT_EQ(w.scanBackwards, 1u);
+
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
+    const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+    ASSERT_TRUE(errors.isOk()) << errors.status().message();
+    std::printf("corrupted stream: ATE %.4f m over %zu poses, largest step %.3f m\n",
+                errors->ateRmseM, errors->matched, largestStep(lio.trajectory()));
+    EXPECT_LT(errors->ateRmseM, 0.10);
+    // Walking pace is about 1 m/s and scans come at 10 Hz: a step of more than 0.4 m between
+    // poses (even across a skipped scan or the IMU hole) would be a jump.
+    EXPECT_LT(largestStep(lio.trajectory()), 0.4);
+}
+
+}  // namespace
+}  // namespace livgm::mapping
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: lio_robustness_test SESSION_FILE\n");
+        return 2;
+    }
+    std::ifstream(argv[1]) >> livgm::mapping::gSession;
+    return RUN_ALL_TESTS();
+}
