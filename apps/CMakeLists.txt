@@ -3,7 +3,9 @@ configure_file(livgm/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm/
 add_executable(livgm
     livgm/main.cpp
     livgm/eval_traj_command.cpp
+    livgm/live_lio.cpp
     livgm/lio_command.cpp
+    livgm/lio_outputs.cpp
     livgm/log_info_command.cpp
     livgm/log_recover_command.cpp
     livgm/record_command.cpp

@@ -7,16 +7,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <numeric>
 
 #include "commands.hpp"
-#include "livgm/core/json_writer.hpp"
+#include "lio_outputs.hpp"
 #include "livgm/core/rig_description.hpp"
-#include "livgm/mapping/eval/tum_trajectory.hpp"
 #include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
 #include "livgm/mapping/log/session_reader.hpp"
-#include "livgm/mapping/voxelmap/plane_ply.hpp"
-#include "livgm/sim/world.hpp"
 
 namespace livgm::apps {
 namespace {
@@ -35,58 +31,6 @@ struct LioOptions {
     double sigmaGate = 3;
 };
 
-double percentile(std::vector<double> values, double q) {
-    if (values.empty()) return 0;
-    std::sort(values.begin(), values.end());
-    return values[std::min(values.size() - 1, static_cast<size_t>(q * values.size()))];
-}
-
-core::Status writeStats(const std::string& path, const mapping::LidarInertialOdometry& lio) {
-    const auto& stats = lio.scanStats();
-    std::vector<double> ms;
-    size_t degenerate = 0;
-    for (const auto& s : stats) ms.push_back(s.seconds * 1e3), degenerate += s.degenerate;
-    const auto& w = lio.warnings();
-    core::JsonWriter j;
-    j.beginObject();
-    j.key("summary")
-        .beginObject()
-        .field("scans", uint64_t{stats.size()})
-        .field("mean_ms", ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size())
-        .field("p99_ms", percentile(ms, 0.99))
-        .field("degenerate_scans", uint64_t{degenerate})
-        .field("map_roots", uint64_t{lio.map().rootCount()})
-        .endObject();
-    j.key("warnings")
-        .beginObject()
-        .field("empty_scans", w.emptyScans)
-        .field("nan_points", w.nanPoints)
-        .field("imu_gaps", w.imuGaps)
-        .field("imu_backwards", w.imuBackwards)
-        .field("scan_backwards", w.scanBackwards)
-        .field("scans_before_initialisation", w.scansWithoutImu)
-        .field("unmatched_scans", w.unmatchedScans)
-        .endObject();
-    j.key("scans").beginArray();
-    for (const auto& s : stats) {
-        j.beginObject()
-            .field("stamp_ns", s.stampNs)
-            .field("ms", s.seconds * 1e3)
-            .field("points_in", uint64_t{s.pointsIn})
-            .field("points_used", uint64_t{s.pointsUsed})
-            .field("iterations", s.iterations)
-            .field("position_conditioning", s.positionConditioning)
-            .field("degenerate", s.degenerate)
-            .endObject();
-    }
-    j.endArray().endObject();
-    std::FILE* out = std::fopen(path.c_str(), "w");
-    if (!out) return core::Status(core::StatusCode::IoError, "cannot create " + path);
-    std::fputs(j.str().c_str(), out);
-    return std::fclose(out) == 0 ? core::Status::ok()
-                                 : core::Status(core::StatusCode::IoError, "cannot write " + path);
-}
-
 int runLio(const LioOptions& options) {
     auto rig = core::loadRigDescription(options.session + "/rig.yaml");
     if (!rig.isOk()) {
@@ -98,21 +42,15 @@ int runLio(const LioOptions& options) {
         std::cerr << "livgm lio: " << options.session << "/rig.yaml has no LiDAR\n";
         return 2;
     }
-    const auto& lidar = rig->lidars.front();
-    mapping::LioConfig config;
-    config.lidarTopic = lidar.topicPrefix + "/lidar";
-    config.imuTopic = lidar.topicPrefix + "/imu";
-    // The built-in IMU sits with the LiDAR (the simulator puts it at the LiDAR's extrinsic).
-    config.bodyFromImu = sim::toIsometry(lidar.extrinsic);
-    config.rangeSigmaM = std::max(0.01, lidar.rangeNoiseM);
+    mapping::LioConfig config = lioConfigFor(*rig);
     config.map.voxelSize = options.voxelSize;
     config.map.localMapRadius = options.localMapRadius;
+    config.map.planeThreshold = options.planeThreshold;
+    config.map.etaThreshold = options.etaThreshold;
     config.map.maxPointsPerPlane = options.maxPlanePoints;
     config.downsampleM = options.downsample;
     config.maxIterations = options.iterations;
     config.map.sigmaGate = options.sigmaGate;
-    config.map.planeThreshold = options.planeThreshold;
-    config.map.etaThreshold = options.etaThreshold;
     if (options.planarity == "eta") {
         config.map.planarity = mapping::PlanarityTest::Eta;
     } else if (options.planarity != "eigenvalue") {
@@ -131,14 +69,23 @@ int runLio(const LioOptions& options) {
     mapping::LidarInertialOdometry lio(config);
     const bool tty = isatty(STDERR_FILENO) == 1;
     size_t shown = 0;
-    auto read = mapping::readSession(options.session, {config.lidarTopic, config.imuTopic},
-                                     [&](const core::Message& m) {
-                                         lio.consume(m);
-                                         if (tty && lio.scanStats().size() >= shown + 10) {
-                                             shown = lio.scanStats().size();
-                                             std::fprintf(stderr, "\r\033[Klio: %zu scans", shown);
-                                         }
-                                     });
+    std::vector<MemorySample> memory;
+    const auto onMessage = [&](const core::Message& m) {
+        lio.consume(m);
+        const size_t scans = lio.scanStats().size();
+        if (scans > 0 && scans % 100 == 0 && (memory.empty() || memory.back().scans != scans)) {
+            const double session =
+                (lio.scanStats().back().stampNs - lio.scanStats().front().stampNs) * 1e-9;
+            memory.push_back({scans, session, residentMegabytes(), lio.map().rootCount()});
+        }
+        if (tty && scans >= shown + 10) {
+            shown = scans;
+            std::fprintf(stderr, "\r\033[Klio: %zu scans, %zu voxels", shown,
+                         lio.map().rootCount());
+        }
+    };
+    auto read =
+        mapping::readSession(options.session, {config.lidarTopic, config.imuTopic}, onMessage);
     if (tty) std::fprintf(stderr, "\n");
     if (!read.isOk()) {
         std::cerr << "livgm lio: " << read.status().message() << "\n";
@@ -150,23 +97,9 @@ int runLio(const LioOptions& options) {
                   << config.imuTopic << " are needed)\n";
         return 1;
     }
-    for (const auto& s : {mapping::writeTumTrajectory(out + "/trajectory.tum", lio.trajectory()),
-                          mapping::writePlanesPly(out + "/voxel_planes.ply", lio.map().planes()),
-                          writeStats(out + "/lio_stats.json", lio)}) {
-        if (!s.isOk()) {
-            std::cerr << "livgm lio: " << s.message() << "\n";
-            return 1;
-        }
-    }
-    const auto& w = lio.warnings();
-    const uint64_t skipped = w.emptyScans + w.nanPoints + w.imuGaps + w.imuBackwards +
-                             w.scanBackwards + w.unmatchedScans;
-    if (skipped) {
-        spdlog::warn(
-            "lio: skipped {} empty scans, {} NaN points, {} IMU gaps, {} IMU samples and "
-            "{} scans going back in time, {} unmatched scans (see lio_stats.json)",
-            w.emptyScans, w.nanPoints, w.imuGaps, w.imuBackwards, w.scanBackwards,
-            w.unmatchedScans);
+    if (auto s = writeLioOutputs(out, lio, memory); !s.isOk()) {
+        std::cerr << "livgm lio: " << s.message() << "\n";
+        return 1;
     }
     spdlog::info("lio: {} scans, {} planes into {}", lio.scanStats().size(),
                  lio.map().planes().size(), out);

@@ -2,6 +2,7 @@
 // livgm: the one binary of the rig stack, with a subcommand per job.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -57,7 +58,10 @@ int main(int argc, char** argv) {
     }
     // Logs go to stderr: stdout carries results (the log path, --json) for scripts.
     spdlog::set_default_logger(spdlog::stderr_color_mt("livgm"));
-    spdlog::set_pattern("%H:%M:%S.%e %^%l%$ %v");
+    // On a terminal each log line first erases the line it starts on: the live status line of
+    // `livgm record` is redrawn there, and a log line must not be appended to it.
+    spdlog::set_pattern(isatty(STDERR_FILENO) == 1 ? "\r\033[K%H:%M:%S.%e %^%l%$ %v"
+                                                   : "%H:%M:%S.%e %^%l%$ %v");
     for (const auto& [sub, run] : commands) {
         if (sub->parsed()) return run();
     }

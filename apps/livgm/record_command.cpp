@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "live_lio.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/core/unit_text.hpp"
 #include "livgm/drivers/device_factory.hpp"
@@ -39,6 +40,7 @@ struct RecordOptions {
     std::string queueMemory = "512MB";
     std::string statusEvery = "10s";
     size_t queueCapacity = 16384;
+    bool lio = false;
 };
 
 // What a recording needs, checked before anything touches the disk.
@@ -181,6 +183,8 @@ int record(const RecordOptions& options) {
         return 1;
     }
     recorder.value()->start();
+    std::unique_ptr<LiveLio> liveLio;
+    if (options.lio && !in.rig.lidars.empty()) liveLio = std::make_unique<LiveLio>(bus, in.rig);
     recorder::ServiceNotifier notifier;
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
@@ -202,6 +206,14 @@ int record(const RecordOptions& options) {
     }
     bus.close();
     const core::Status written = recorder.value()->finish();
+    if (liveLio) {
+        // The map is a by-product: its failure is reported, the recording stands.
+        if (auto s = liveLio->finish(dir.value()); !s.isOk()) {
+            spdlog::error("lio: {}", s.message());
+        } else {
+            spdlog::info("lio: trajectory and planes in {}/map", dir.value());
+        }
+    }
     report.softwareVersion = LIVGM_VERSION;
     report.rigName = in.rig.name;
     report.rigFile = options.rig;
@@ -260,6 +272,9 @@ Command addRecordCommand(CLI::App& app) {
     app.add_option("--status-every", options->statusEvery,
                    "When stderr is not a terminal, log the status line this often")
         ->capture_default_str();
+    app.add_flag("--lio", options->lio,
+                 "Run the LiDAR-inertial odometry while recording; writes SESSION/map as "
+                 "livgm lio does");
     app.footer(
         "The session goes to <out>/<YYYYmmdd-HHMMSS>-<rig>/ with rig.yaml, log_000.mcap, "
         "log_001.mcap, ... and session.json; the paths of the logs are printed on stdout when "

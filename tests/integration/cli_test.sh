@@ -70,9 +70,11 @@ expect 2 "only to loopback" "$livgm" sim avia --ip 127.0.0.70 --host 192.0.2.1 -
 expect 0 "broadcasts: [1-9]" "$livgm" sim avia --ip 127.0.0.70 --discovery-port 56300 --duration 1500ms
 
 # A port already taken is a clear error, not a silent half-working recording.
-python3 -c 'import socket,time; s=socket.socket(socket.AF_INET,socket.SOCK_DGRAM); s.bind(("0.0.0.0",56301)); time.sleep(6)' &
+rm -f "$work/holder.ready"
+python3 -c 'import socket,sys,time; s=socket.socket(socket.AF_INET,socket.SOCK_DGRAM); s.bind(("0.0.0.0",56301)); open(sys.argv[1],"w").close(); time.sleep(6)' "$work/holder.ready" &
 holder=$!
-sleep 0.5
+# Wait until the port is really taken: on a loaded machine python can take a while to start.
+for _ in $(seq 100); do [[ -e $work/holder.ready ]] && break; sleep 0.05; done
 printf 'rig: taken\nlidars:\n  - name: avia\n    driver: livox\n    discovery_port: 56301\n' >"$work/taken.yaml"
 expect 1 "cannot bind UDP 0.0.0.0:56301: Address already in use" "$livgm" record --rig "$work/taken.yaml" --duration 1s --out "$work/rec"
 kill $holder 2>/dev/null

@@ -52,6 +52,27 @@ for delay in 2.6 3.9 5.3; do
     fi
 done
 
+echo "== the LIO while recording"
+"$livgm" record --rig "$rig" --duration 8s --out "$work/lio" --lio >/dev/null 2>"$work/lio.err"
+rc=$?
+check "record --lio exits 0 ($(tail -1 "$work/lio.err"))" test $rc -eq 0
+session=$(ls -d "$work"/lio/*/)
+live_poses=$(grep -vc '^#' "$session/map/trajectory.tum")
+check "the live LIO wrote a trajectory ($live_poses poses) and planes" bash -c "[[ $live_poses -ge 40 && -s '$session/map/voxel_planes.ply' ]]"
+# The same code offline on the log it recorded: the same poses, to within noise.
+"$livgm" lio "$session" --out "$work/lio_offline" >/dev/null 2>&1
+offline=$("$livgm" eval traj --gt "$session/map/trajectory.tum" --est "$work/lio_offline/trajectory.tum" --json)
+differs=$(node -e "console.log(JSON.parse(process.argv[1]).unaligned_max_m)" "$offline")
+check "offline livgm lio on the recorded log agrees with the live run (max $differs m apart)" \
+    node -e "process.exit(Number(process.argv[1]) < 0.01 ? 0 : 1)" "$differs"
+
+echo "== on a terminal"
+# script(1) (util-linux, always on Debian) runs the recording on a pseudo-terminal.
+script -qec "stty cols 300; '$livgm' record --rig '$rig' --duration 3s --out '$work/tty'" /dev/null >"$work/tty.log" 2>&1
+check "on a terminal the status line is redrawn in place" grep -qaP '\r\e\[K00:00:0[1-3] .*/imu/data [0-9.]+/s.*drops 0.*disk .* left.*log_000.mcap' "$work/tty.log"
+"$livgm" record --rig "$rig" --duration 3s --out "$work/notty" --status-every 1s >/dev/null 2>"$work/notty.err"
+check "off a terminal it is logged every --status-every" test "$(grep -c 'info status: 00:00:0' "$work/notty.err")" -ge 2
+
 echo "== under systemd (Type=notify, WatchdogSec=1)"
 sock=$work/notify.sock
 python3 - "$sock" "$work/notify.log" <<'PY' &

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// The LIO while recording (`livgm record --lio`): the same LidarInertialOdometry as `livgm lio`,
+// on its own bus subscription and thread, so a mapper that falls behind drops its own messages
+// (counted in session.json) and never the recorder's.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "livgm/core/bus.hpp"
+#include "livgm/core/rig_description.hpp"
+#include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
+
+namespace livgm::apps {
+
+class LiveLio {
+  public:
+    LiveLio(core::Bus& bus, const core::RigDescription& rig);
+    ~LiveLio();
+    // After the bus is closed: takes what is left, then writes SESSION/map.
+    core::Status finish(const std::string& sessionDir);
+
+  private:
+    std::shared_ptr<core::MessageQueue> queue_;
+    mapping::LidarInertialOdometry lio_;
+    std::thread thread_;
+};
+
+}  // namespace livgm::apps
