@@ -27,6 +27,21 @@ check "sequence numbers run unbroken across the files" node "$src/tests/interop/
 listed=$(json 'j.logs.join(" ")' <"$work"/split/*/session.json)
 check "session.json lists the files ($listed)" test "$listed" = "$(cd "$(dirname "${files[0]}")" && ls log_*.mcap | tr '\n' ' ' | sed 's/ $//')"
 
+echo "== SIGINT and SIGTERM"
+for sig in INT TERM; do
+    out=$work/sig_$sig
+    "$livgm" record --rig "$rig" --out "$out" >/dev/null 2>"$out.err" &
+    pid=$!
+    sleep 3
+    kill -$sig $pid
+    wait $pid
+    rc=$?
+    check "SIG$sig ends the recording with exit 0 ($rc)" test $rc -eq 0
+    log=$(ls "$out"/*/log_000.mcap)
+    check "after SIG$sig the log is complete" bash -c "'$livgm' log info '$log' | grep -q 'health: complete'"
+    check "after SIG$sig session.json names the signal" grep -q '"stop_reason": "signal' "$(dirname "$log")/session.json"
+done
+
 echo "== kill -9"
 for delay in 2.6 3.9 5.3; do
     out=$work/kill_$delay
