@@ -10,12 +10,6 @@ namespace {
 
 Eigen::Vector3d toEigen(const core::Vector3& v) { return {v.x, v.y, v.z}; }
 
-struct CellHash {
-    size_t operator()(const Eigen::Vector3i& k) const {
-        return static_cast<size_t>((k.x() * 73856093) ^ (k.y() * 19349663) ^ (k.z() * 83492791));
-    }
-};
-
 // A scan point after undistortion, in the IMU frame at the end of the scan.
 struct ScanPoint {
     Eigen::Vector3d imu;
@@ -217,7 +211,7 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan) {
 
     // Undistort every point into the IMU frame at the end of the scan, keeping one per cell.
     std::vector<ScanPoint> points;
-    std::unordered_set<Eigen::Vector3i, CellHash> cells;
+    std::unordered_set<Eigen::Vector3i, VoxelKeyHash> cells;
     const Eigen::Matrix3d rIl = config_.imuFromLidar.linear();
     size_t k = 0;
     for (const auto& lp : scan.points) {

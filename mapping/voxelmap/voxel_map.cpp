@@ -80,11 +80,6 @@ int childIndex(const Eigen::Vector3d& center, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-size_t VoxelMap::KeyHash::operator()(const Eigen::Vector3i& k) const {
-    // Large primes (Teschner et al.'s spatial hash) spread neighbouring voxels over buckets.
-    return static_cast<size_t>((k.x() * 73856093) ^ (k.y() * 19349663) ^ (k.z() * 83492791));
-}
-
 VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {}
 VoxelMap::~VoxelMap() = default;
 VoxelMap::VoxelMap(VoxelMap&&) noexcept = default;

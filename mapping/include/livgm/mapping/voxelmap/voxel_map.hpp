@@ -8,12 +8,23 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
 namespace livgm::mapping {
+
+// Hash of integer voxel coordinates (Teschner et al.'s large primes spread neighbouring voxels
+// over the buckets). Unsigned arithmetic: the products wrap instead of overflowing.
+struct VoxelKeyHash {
+    size_t operator()(const Eigen::Vector3i& k) const {
+        return static_cast<size_t>((static_cast<uint64_t>(k.x()) * 73856093u) ^
+                                   (static_cast<uint64_t>(k.y()) * 19349663u) ^
+                                   (static_cast<uint64_t>(k.z()) * 83492791u));
+    }
+};
 
 // A point in the world frame with its 3x3 covariance.
 struct UncertainPoint {
@@ -78,13 +89,10 @@ class VoxelMap {
 
   private:
     struct Node;
-    struct KeyHash {
-        size_t operator()(const Eigen::Vector3i& k) const;
-    };
     Eigen::Vector3i keyOf(const Eigen::Vector3d& p) const;
 
     VoxelMapConfig config_;
-    std::unordered_map<Eigen::Vector3i, std::unique_ptr<Node>, KeyHash> roots_;
+    std::unordered_map<Eigen::Vector3i, std::unique_ptr<Node>, VoxelKeyHash> roots_;
 };
 
 // Covariance of a LiDAR point in its sensor frame, from range noise along the beam and bearing
