@@ -65,16 +65,13 @@ void LidarInertialOdometry::addScan(const core::PointCloud& scan) {
     uint32_t last = 0;
     for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
     lastScanEndNs_ = scan.header.stamp.nanoseconds() + last;
-    scans_.push_back(scan);
+    scans_.push_back({scan, lastScanEndNs_});
     processReadyScans();
 }
 
 void LidarInertialOdometry::processReadyScans() {
     while (!scans_.empty() && haveImu_) {
-        const core::PointCloud& scan = scans_.front();
-        uint32_t last = 0;
-        for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
-        const int64_t end = scan.header.stamp.nanoseconds() + last;
+        const auto& [scan, end] = scans_.front();
         if (lastImu_.stampNs < end) return;  // wait for the IMU to cover the scan
         if (!filter_) {
             // Scans of the initialisation window wait for the filter, unless they pile up.
@@ -89,7 +86,7 @@ void LidarInertialOdometry::processReadyScans() {
                 ++warnings_.scansWithoutImu;
             }
         } else {
-            processScan(scan);
+            processScan(scan, end);
         }
         scans_.pop_front();
     }
@@ -199,13 +196,11 @@ std::vector<LidarInertialOdometry::PoseAt> LidarInertialOdometry::propagateTo(in
     return poses;
 }
 
-void LidarInertialOdometry::processScan(const core::PointCloud& scan) {
+void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t endNs) {
     const auto started = std::chrono::steady_clock::now();
     ScanStats stats;
     const int64_t start = scan.header.stamp.nanoseconds();
-    uint32_t last = 0;
-    for (const auto& p : scan.points) last = std::max(last, p.offsetNs);
-    const auto poses = propagateTo(start + last);
+    const auto poses = propagateTo(endNs);
     const NavState& end = filter_->state();
     stats.stampNs = filterTimeNs_;
 

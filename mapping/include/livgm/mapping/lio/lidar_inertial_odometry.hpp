@@ -89,7 +89,7 @@ class LidarInertialOdometry {
     };
     void processReadyScans();
     void initialise();
-    void processScan(const core::PointCloud& scan);
+    void processScan(const core::PointCloud& scan, int64_t endNs);
     void insertAtInitialPose(const core::PointCloud& scan);
     // The point, if it is finite (else counted) and beyond the blind distance.
     std::optional<Eigen::Vector3d> usable(const core::LidarPoint& point);
@@ -107,7 +107,11 @@ class LidarInertialOdometry {
     std::optional<Ieskf> filter_;
     int64_t filterTimeNs_ = 0;
     std::deque<ImuSample> imu_;
-    std::deque<core::PointCloud> scans_;
+    struct WaitingScan {
+        core::PointCloud scan;
+        int64_t endNs;  // the time of its last point: found once, when it arrives
+    };
+    std::deque<WaitingScan> scans_;
     ImuSample lastImu_{};
     bool haveImu_ = false;
     int64_t lastScanEndNs_ = 0;
