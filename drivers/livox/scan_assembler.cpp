@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "scan_assembler.hpp"
 
+#include <algorithm>
+
 namespace livgm::drivers::livox {
 namespace {
 
@@ -24,17 +26,31 @@ void ScanAssembler::startScan(int64_t window) {
     current_ = pool_.acquire();
     current_->header.frameId = frameId_;
     // A scan holds about as many points as the last one (dual and triple return: 2x and 3x).
-    current_->points.reserve(std::max(lastScanSize_, static_cast<size_t>(periodNs_ / kAviaPointIntervalNs)) + 256);
+    current_->points.reserve(
+        std::max(lastScanSize_, static_cast<size_t>(periodNs_ / kAviaPointIntervalNs)) + 256);
     windowEndNs_ = (window + 1) * periodNs_;
 }
 
-void ScanAssembler::addPacket(core::Stamp packetStamp, std::span<const PacketPoint> points, int64_t spacingNs,
-                              uint32_t lostBefore, std::vector<std::shared_ptr<core::PointCloud>>& completed) {
+void ScanAssembler::addPacket(core::Stamp packetStamp, std::span<const PacketPoint> points,
+                              int64_t spacingNs, uint32_t lostBefore,
+                              std::vector<std::shared_ptr<core::PointCloud>>& completed) {
     if (points.empty()) {
         if (lostBefore > 0 && current_) current_->lostPackets += lostBefore;
         return;
     }
     const int64_t base = packetStamp.nanoseconds();
+    // A hole belongs to the scan whose window held the missing packets: when it straddles the
+    // end of the current window, the packets that started before that end are the current scan's.
+    uint32_t lostForNextScan = 0;
+    if (lostBefore > 0 && current_ && base >= windowEndNs_) {
+        const int64_t packetSpanNs = (static_cast<int64_t>(points.back().record) + 1) * spacingNs;
+        const int64_t afterEnd =
+            packetSpanNs > 0 ? (base - windowEndNs_) / packetSpanNs : lostBefore;
+        lostForNextScan = static_cast<uint32_t>(std::min<int64_t>(lostBefore, afterEnd));
+        current_->lostPackets += lostBefore - lostForNextScan;
+    } else {
+        lostForNextScan = lostBefore;
+    }
     bool lossCounted = false;
     for (const PacketPoint& p : points) {
         const int64_t t = base + p.record * spacingNs;
@@ -50,10 +66,12 @@ void ScanAssembler::addPacket(core::Stamp packetStamp, std::span<const PacketPoi
             startScan(floorDiv(t, periodNs_));
             current_->header.stamp = core::Stamp::fromNanoseconds(t);
         }
-        if (!lossCounted) current_->lostPackets += lostBefore, ++current_->packets, lossCounted = true;
+        if (!lossCounted)
+            current_->lostPackets += lostForNextScan, ++current_->packets, lossCounted = true;
         const int64_t offset = std::max<int64_t>(0, t - current_->header.stamp.nanoseconds());
         current_->points.push_back({p.x, p.y, p.z, static_cast<float>(p.reflectivity), p.tag,
-                                    static_cast<uint8_t>(p.record % lines_), static_cast<uint32_t>(offset)});
+                                    static_cast<uint8_t>(p.record % lines_),
+                                    static_cast<uint32_t>(offset)});
     }
 }
 

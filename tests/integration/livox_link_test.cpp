@@ -24,7 +24,8 @@ Addresses addressesFor(int test) {
 }
 
 std::unique_ptr<SimulatedAvia> makeSim(const Addresses& a, const std::string& code,
-                                       std::shared_ptr<const sim::World> world, const std::string& timeSync = "none",
+                                       std::shared_ptr<const sim::World> world,
+                                       const std::string& timeSync = "none",
                                        const std::string& ip = "") {
     SimulatedAviaSpec spec;
     spec.ip = ip.empty() ? a.deviceIp : ip;
@@ -40,7 +41,8 @@ std::unique_ptr<SimulatedAvia> makeSim(const Addresses& a, const std::string& co
     return std::move(sim).value();
 }
 
-core::LidarDescription lidarFor(const Addresses& a, const std::string& code, const std::string& prefix = "/livox",
+core::LidarDescription lidarFor(const Addresses& a, const std::string& code,
+                                const std::string& prefix = "/livox",
                                 const std::string& returnMode = "single") {
     core::LidarDescription d;
     d.name = "avia" + prefix;
@@ -71,10 +73,14 @@ struct Collected {
 Collected drain(core::MessageQueue& queue, const std::string& prefix = "/livox") {
     Collected c;
     while (auto m = queue.pop(0ms)) {
-        if (m->topic == prefix + "/lidar") c.scans.push_back(std::get<std::shared_ptr<const core::PointCloud>>(m->payload));
-        if (m->topic == prefix + "/imu") c.imu.push_back(std::get<std::shared_ptr<const core::Imu>>(m->payload));
-        if (m->topic == prefix + "/scan_info") c.scanInfo.push_back(std::get<std::shared_ptr<const core::ScanInfo>>(m->payload));
-        if (m->topic == prefix + "/status") c.status.push_back(std::get<std::shared_ptr<const core::LidarStatus>>(m->payload));
+        if (m->topic == prefix + "/lidar")
+            c.scans.push_back(std::get<std::shared_ptr<const core::PointCloud>>(m->payload));
+        if (m->topic == prefix + "/imu")
+            c.imu.push_back(std::get<std::shared_ptr<const core::Imu>>(m->payload));
+        if (m->topic == prefix + "/scan_info")
+            c.scanInfo.push_back(std::get<std::shared_ptr<const core::ScanInfo>>(m->payload));
+        if (m->topic == prefix + "/status")
+            c.status.push_back(std::get<std::shared_ptr<const core::LidarStatus>>(m->payload));
     }
     return c;
 }
@@ -113,7 +119,8 @@ TEST(LivoxLink, BringsTheDeviceUpAndStreamsScansImuAndStatus) {
     for (size_t i = 1; i + 1 < c.scans.size(); ++i) {
         const auto& scan = *c.scans[i];
         EXPECT_NEAR(static_cast<double>(scan.points.size()), 24000, 200) << "scan " << i;
-        EXPECT_EQ(scan.header.stamp.nanoseconds() % 100'000'000 < 5'000, true) << "scans start on the 100 ms grid";
+        EXPECT_EQ(scan.header.stamp.nanoseconds() % 100'000'000 < 5'000, true)
+            << "scans start on the 100 ms grid";
         EXPECT_LT(scan.points.back().offsetNs, 100'000'000u);
         lost += scan.lostPackets;
     }
@@ -138,7 +145,8 @@ TEST(LivoxLink, BringsTheDeviceUpAndStreamsScansImuAndStatus) {
     // A walking gait bobs the rig by about ±2 m/s²; on average the IMU feels gravity.
     double sum = 0;
     for (const auto& s : c.imu) {
-        const double g = std::hypot(s->linearAcceleration.x, s->linearAcceleration.y, s->linearAcceleration.z);
+        const double g =
+            std::hypot(s->linearAcceleration.x, s->linearAcceleration.y, s->linearAcceleration.z);
         EXPECT_NEAR(g, 9.81, 3.0);
         sum += g;
     }
@@ -146,7 +154,8 @@ TEST(LivoxLink, BringsTheDeviceUpAndStreamsScansImuAndStatus) {
     ASSERT_FALSE(c.status.empty());
     EXPECT_EQ(c.status.back()->device, "3JEDJ0000000001");
     EXPECT_FALSE(c.status.back()->connected);  // the last word, after stop
-    EXPECT_TRUE(std::any_of(c.status.begin(), c.status.end(), [](const auto& s) { return s->connected && s->workState == 1; }));
+    EXPECT_TRUE(std::any_of(c.status.begin(), c.status.end(),
+                            [](const auto& s) { return s->connected && s->workState == 1; }));
     EXPECT_EQ(driver.counters().at("malformed_datagrams"), 0u);
 }
 
@@ -168,17 +177,21 @@ TEST_P(LivoxReturnModes, ScansCarryEveryReturn) {
     const auto c = drain(*queue);
     ASSERT_GE(c.scans.size(), 4u);
     for (size_t i = 1; i + 1 < c.scans.size(); ++i) {
-        EXPECT_NEAR(static_cast<double>(c.scans[i]->points.size()), 24000.0 * returns, 300.0 * returns) << mode;
+        EXPECT_NEAR(static_cast<double>(c.scans[i]->points.size()), 24000.0 * returns,
+                    300.0 * returns)
+            << mode;
         EXPECT_EQ(c.scans[i]->lostPackets, 0u);
     }
     // The return number sits in tag bits 4–5.
     const auto& points = c.scans[1]->points;
-    EXPECT_EQ(std::count_if(points.begin(), points.end(), [&](const auto& p) { return (p.tag >> 4) == returns - 1; }),
+    EXPECT_EQ(std::count_if(points.begin(), points.end(),
+                            [&](const auto& p) { return (p.tag >> 4) == returns - 1; }),
               static_cast<long>(points.size() / returns));
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, LivoxReturnModes,
-                         ::testing::Values(std::pair<std::string, int>{"single", 1}, std::pair<std::string, int>{"dual", 2},
+                         ::testing::Values(std::pair<std::string, int>{"single", 1},
+                                           std::pair<std::string, int>{"dual", 2},
                                            std::pair<std::string, int>{"triple", 3}),
                          [](const auto& info) { return info.param.first; });
 
@@ -196,7 +209,8 @@ TEST(LivoxLink, ReconnectsWhenTheDeviceComesBack) {
     sim.reset();  // the device dies (power cut, cable)
     ASSERT_TRUE(waitFor([&] { return driver.counters().at("reconnects") == 1; }, 6s));
     EXPECT_FALSE(driver.isStreaming());
-    EXPECT_NE(driver.lastError().find("no heartbeat reply for 3 s"), std::string::npos) << driver.lastError();
+    EXPECT_NE(driver.lastError().find("no heartbeat reply for 3 s"), std::string::npos)
+        << driver.lastError();
     const auto before = drain(*queue);
     sim = makeSim(a, "3JEDJ0000000005", world);  // and comes back
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -206,8 +220,10 @@ TEST(LivoxLink, ReconnectsWhenTheDeviceComesBack) {
     EXPECT_GE(before.scans.size(), 2u);
     EXPECT_GE(after.scans.size(), 3u);
     // The status topic said so: disconnected, then connected again.
-    EXPECT_TRUE(std::any_of(before.status.begin(), before.status.end(), [](const auto& s) { return !s->connected && s->reconnects == 1; }));
-    EXPECT_TRUE(std::any_of(after.status.begin(), after.status.end(), [](const auto& s) { return s->connected; }));
+    EXPECT_TRUE(std::any_of(before.status.begin(), before.status.end(),
+                            [](const auto& s) { return !s->connected && s->reconnects == 1; }));
+    EXPECT_TRUE(std::any_of(after.status.begin(), after.status.end(),
+                            [](const auto& s) { return s->connected; }));
     // After the restart the scans carry on in time, after those from before.
     EXPECT_GT(after.scans.back()->header.stamp, before.scans.back()->header.stamp);
 }
@@ -226,7 +242,8 @@ TEST(LivoxLink, GarbageAndStrangersAreCountedAndDropped) {
     auto fromDevice = net::UdpSocket::bind({*net::parseIpv4(a.deviceIp), 0});
     auto stranger = net::UdpSocket::bind({*net::parseIpv4("127.0.0.99"), 0});
     ASSERT_TRUE(fromDevice.isOk() && stranger.isOk());
-    const net::Endpoint data{0x7F000001, driver.dataPort()}, command{0x7F000001, driver.commandPort()};
+    const net::Endpoint data{0x7F000001, driver.dataPort()},
+        command{0x7F000001, driver.commandPort()};
     auto frame = livox::encodeFrame({livox::FrameType::Ack, 77, 0, 3, {0, 1, 0, 0, 0, 0, 0}});
     frame[12] ^= 0xFF;  // payload byte: CRC32 no longer matches
     std::vector<uint8_t> valid = {5, 1, 1, 0, 0, 0, 0, 0, 0, 2};
@@ -278,8 +295,10 @@ TEST(LivoxLink, LostPacketsAreCountedPerScanAndNeverZeroFilled) {
         EXPECT_EQ(c.scanInfo[i]->points, c.scans[i]->points.size());
         if (c.scanInfo[i]->lostPackets == 0) continue;
         lost += c.scanInfo[i]->lostPackets;
-        // The scan with the hole has 5 packets' worth of points fewer: nothing was invented.
-        EXPECT_NEAR(static_cast<double>(c.scans[i]->points.size()), 24000 - 5 * 96, 200);
+        // A scan with a hole has its lost packets' worth of points fewer: nothing was invented.
+        // The hole may straddle two scans, so each is held to its own count.
+        const double expected = 24000.0 - 96.0 * c.scanInfo[i]->lostPackets;
+        EXPECT_NEAR(static_cast<double>(c.scans[i]->points.size()), expected, 200);
         for (const auto& p : c.scans[i]->points) ASSERT_FALSE(p.x == 0 && p.y == 0 && p.z == 0);
     }
     EXPECT_EQ(lost, 5u);
@@ -312,7 +331,9 @@ TEST(LivoxLink, DeviceErrorAndLostTimeSyncShowOnTheStatusTopic) {
     ASSERT_TRUE(waitFor(
         [&] {
             for (const auto& s : drain(*queue).status) {
-                if (s->workState == 4 && s->timeSyncSource == 4 && s->systemStatus == 2 && s->motor == 2) return true;
+                if (s->workState == 4 && s->timeSyncSource == 4 && s->systemStatus == 2 &&
+                    s->motor == 2)
+                    return true;
             }
             return false;
         },
@@ -330,20 +351,23 @@ TEST(LivoxLink, SeveralAviasEachWithTheirCodeAndTopics) {
     auto queue = bus.subscribe("test", 200000);
     livox::LivoxLidar driverLeft(lidarFor(a, "3JEDJ00000000L1", "/left"));
     livox::LivoxLidar driverRight(lidarFor(a, "3JEDJ00000000R1", "/right"));
-    for (auto* d : {&driverLeft, &driverRight}) ASSERT_TRUE(d->configure(bus).isOk() && d->start().isOk());
+    for (auto* d : {&driverLeft, &driverRight})
+        ASSERT_TRUE(d->configure(bus).isOk() && d->start().isOk());
     ASSERT_TRUE(waitFor([&] { return driverLeft.isStreaming() && driverRight.isStreaming(); }, 8s));
     std::this_thread::sleep_for(500ms);
     for (auto* d : {&driverLeft, &driverRight}) ASSERT_TRUE(d->stop().isOk());
     std::vector<core::Message> messages;
     while (auto m = queue->pop(0ms)) messages.push_back(*m);
     const auto count = [&](const std::string& topic) {
-        return std::count_if(messages.begin(), messages.end(), [&](const auto& m) { return m.topic == topic; });
+        return std::count_if(messages.begin(), messages.end(),
+                             [&](const auto& m) { return m.topic == topic; });
     };
     EXPECT_GE(count("/left/lidar"), 3);
     EXPECT_GE(count("/right/lidar"), 3);
     for (const auto& m : messages) {
         if (m.topic == "/left/status") {
-            EXPECT_EQ(std::get<std::shared_ptr<const core::LidarStatus>>(m.payload)->device, "3JEDJ00000000L1");
+            EXPECT_EQ(std::get<std::shared_ptr<const core::LidarStatus>>(m.payload)->device,
+                      "3JEDJ00000000L1");
         }
     }
     // Each driver took only its own device: nothing from the other counts as a stranger.

@@ -19,7 +19,8 @@ void put(std::vector<uint8_t>& out, T v) {
     out.insert(out.end(), b, b + sizeof(T));
 }
 
-std::vector<uint8_t> header(uint8_t dataType, uint8_t timestampType = 0, uint64_t stamp = 123456789) {
+std::vector<uint8_t> header(uint8_t dataType, uint8_t timestampType = 0,
+                            uint64_t stamp = 123456789) {
     std::vector<uint8_t> p = {5, 1, 1, 0};
     put<uint32_t>(p, 0x8200);
     p.push_back(timestampType);
@@ -28,7 +29,8 @@ std::vector<uint8_t> header(uint8_t dataType, uint8_t timestampType = 0, uint64_
     return p;
 }
 
-void cartesian(std::vector<uint8_t>& p, int32_t x, int32_t y, int32_t z, uint8_t r, std::optional<uint8_t> tag) {
+void cartesian(std::vector<uint8_t>& p, int32_t x, int32_t y, int32_t z, uint8_t r,
+               std::optional<uint8_t> tag) {
     put(p, x), put(p, y), put(p, z);
     p.push_back(r);
     if (tag) p.push_back(*tag);
@@ -76,8 +78,10 @@ TEST(LivoxData, CartesianTypes0And2) {
 
 TEST(LivoxData, SphericalTypes1And3) {
     auto p = header(3);
-    put<uint32_t>(p, 2000), put<uint16_t>(p, 9000), put<uint16_t>(p, 9000), p.push_back(50), p.push_back(3);
-    put<uint32_t>(p, 1000), put<uint16_t>(p, 0), put<uint16_t>(p, 0), p.push_back(5), p.push_back(0);
+    put<uint32_t>(p, 2000), put<uint16_t>(p, 9000), put<uint16_t>(p, 9000), p.push_back(50),
+        p.push_back(3);
+    put<uint32_t>(p, 1000), put<uint16_t>(p, 0), put<uint16_t>(p, 0), p.push_back(5),
+        p.push_back(0);
     auto r = parse(p);
     ASSERT_EQ(r.error, PacketError::None);
     ASSERT_EQ(r.points.size(), 2u);
@@ -182,23 +186,31 @@ TEST(LivoxTime, PpsCounterWrapsOntoWholeSeconds) {
     DeviceClock clock;
     const int64_t second = 1'797'168'301'000'000'000;
     // Received 2 ms after measurement; the counter restarts at each PPS edge.
-    auto t = clock.toRig(TimestampType::Pps, 999'000'000, core::Stamp::fromNanoseconds(second + 999'000'000 + 2'000'000));
+    auto t = clock.toRig(TimestampType::Pps, 999'000'000,
+                         core::Stamp::fromNanoseconds(second + 999'000'000 + 2'000'000));
     EXPECT_EQ(t->nanoseconds(), second + 999'000'000);
-    t = clock.toRig(TimestampType::Pps, 1'000'000, core::Stamp::fromNanoseconds(second + 1'001'000'000 + 2'000'000));
+    t = clock.toRig(TimestampType::Pps, 1'000'000,
+                    core::Stamp::fromNanoseconds(second + 1'001'000'000 + 2'000'000));
     EXPECT_EQ(t->nanoseconds(), second + 1'001'000'000);
     EXPECT_EQ(clock.ppsWraps(), 1u);
-    // A PPS counter never runs past its second; a huge one is a malformed packet (found by fuzzing).
-    EXPECT_FALSE(clock.toRig(TimestampType::Pps, INT64_MAX, core::Stamp::fromNanoseconds(second)).has_value());
-    EXPECT_FALSE(clock.toRig(TimestampType::NoSync, INT64_MAX, core::Stamp::fromNanoseconds(second)).has_value());
+    // A PPS counter never runs past its second; a huge one is a malformed packet (found by
+    // fuzzing).
+    EXPECT_FALSE(clock.toRig(TimestampType::Pps, INT64_MAX, core::Stamp::fromNanoseconds(second))
+                     .has_value());
+    EXPECT_FALSE(clock.toRig(TimestampType::NoSync, INT64_MAX, core::Stamp::fromNanoseconds(second))
+                     .has_value());
 }
 
 TEST(LivoxTime, NoSyncUsesTheLeastDelayedOffset) {
     DeviceClock clock;
     const int64_t base = 1'797'168'301'000'000'000;
     // Device time 10 s after power-up; transport delays 5 ms, then 1 ms, then 3 ms.
-    clock.toRig(TimestampType::NoSync, 10'000'000'000, core::Stamp::fromNanoseconds(base + 5'000'000));
-    clock.toRig(TimestampType::NoSync, 10'100'000'000, core::Stamp::fromNanoseconds(base + 100'000'000 + 1'000'000));
-    const auto t = clock.toRig(TimestampType::NoSync, 10'200'000'000, core::Stamp::fromNanoseconds(base + 203'000'000));
+    clock.toRig(TimestampType::NoSync, 10'000'000'000,
+                core::Stamp::fromNanoseconds(base + 5'000'000));
+    clock.toRig(TimestampType::NoSync, 10'100'000'000,
+                core::Stamp::fromNanoseconds(base + 100'000'000 + 1'000'000));
+    const auto t = clock.toRig(TimestampType::NoSync, 10'200'000'000,
+                               core::Stamp::fromNanoseconds(base + 203'000'000));
     EXPECT_EQ(t->nanoseconds(), base + 200'000'000 + 1'000'000);
 }
 
@@ -207,9 +219,10 @@ TEST(LivoxLoss, GapsOverOnePointEightPeriodsCountAsLost) {
     core::Stamp t = core::Stamp::fromNanoseconds(1'000'000'000);
     EXPECT_EQ(gaps.observe(t), 0u);
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(400'000)), 0u);
-    EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(700'000)), 0u);  // 1.75 periods: jitter
+    EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(700'000)), 0u);    // 1.75 periods: jitter
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(1'200'000)), 2u);  // 3 periods: 2 missing
-    // A jump of the device clock by hours is a re-sync, not billions of lost packets (found by fuzzing).
+    // A jump of the device clock by hours is a re-sync, not billions of lost packets (found by
+    // fuzzing).
     EXPECT_EQ(gaps.observe(t += std::chrono::hours(5000)), 0u);
     EXPECT_EQ(gaps.observe(t += std::chrono::nanoseconds(400'000)), 0u);
 }
@@ -221,14 +234,15 @@ TEST(ScanAssembler, CutsScansOnTheRigClockWithPerPointOffsets) {
     for (uint16_t i = 0; i < 96; ++i) points[i].record = i, points[i].x = 1;
     const int64_t start = 1'797'168'301'050'000'000;  // half way through a 100 ms window
     for (int k = 0; k < 250; ++k) {
-        assembler.addPacket(core::Stamp::fromNanoseconds(start + k * 400'032), points, 4167, k == 100 ? 3 : 0, done);
+        assembler.addPacket(core::Stamp::fromNanoseconds(start + k * 400'032), points, 4167,
+                            k == 100 ? 3 : 0, done);
     }
     ASSERT_GE(done.size(), 1u);
     const auto& first = *done[0];
     EXPECT_EQ(first.header.stamp.nanoseconds(), start);  // the first point's time
     EXPECT_EQ(first.points.front().offsetNs, 0u);
     EXPECT_LT(first.points.back().offsetNs, 50'000'000u);  // the window ends at the 100 ms mark
-    EXPECT_EQ(first.points[7].line, 1);  // record 7 is laser 7 mod 6
+    EXPECT_EQ(first.points[7].line, 1);                    // record 7 is laser 7 mod 6
     ASSERT_EQ(done.size(), 1u);
     // The scan in progress starts with the first point at or after the 100 ms boundary.
     const auto rest = assembler.flush();
@@ -239,6 +253,27 @@ TEST(ScanAssembler, CutsScansOnTheRigClockWithPerPointOffsets) {
     EXPECT_EQ(first.points.size() + rest->points.size(), 250u * 96u);  // nothing lost or doubled
     EXPECT_EQ(first.lostPackets + rest->lostPackets, 3u);
     EXPECT_EQ(assembler.flush(), nullptr);
+}
+
+TEST(ScanAssembler, AHoleAcrossAScanBoundaryIsCountedInTheScansThatLostThePoints) {
+    ScanAssembler assembler(std::chrono::milliseconds(100), "livox_frame", 6);
+    std::vector<std::shared_ptr<core::PointCloud>> done;
+    std::vector<PacketPoint> points(96);
+    for (uint16_t i = 0; i < 96; ++i) points[i].record = i, points[i].x = 1;
+    const int64_t start = 1'797'168'301'050'000'000;  // the window ends 50 ms (125 packets) later
+    for (int k = 0; k < 250; ++k) {
+        if (k >= 123 && k < 128)
+            continue;  // packets 123 and 124 fall before the boundary, 125-127 after
+        assembler.addPacket(core::Stamp::fromNanoseconds(start + k * 400'032), points, 4167,
+                            k == 128 ? 5 : 0, done);
+    }
+    ASSERT_EQ(done.size(), 1u);
+    const auto rest = assembler.flush();
+    ASSERT_TRUE(rest);
+    EXPECT_EQ(done[0]->lostPackets, 2u);
+    EXPECT_EQ(done[0]->points.size(), 123u * 96u);
+    EXPECT_EQ(rest->lostPackets, 3u);
+    EXPECT_EQ(rest->points.size(), (250u - 128u) * 96u);
 }
 
 }  // namespace livgm::drivers::livox
