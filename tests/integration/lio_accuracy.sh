@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The LIO on the synthetic sessions of lio_sessions.sh (issue 6, point 5): ATE RMSE at most 5 cm
-# in the room (the courtyard: 10 cm, see below); in the corridor no divergence (at most 30 cm)
+# in the room and the courtyard; in the corridor no divergence (at most 30 cm)
 # and the degeneracy reported in lio_stats.json. Also what livgm lio writes, and its errors on
 # bad input.
 # Usage: lio_accuracy.sh LIVGM WORKDIR (the folder lio_sessions.sh filled)
@@ -22,10 +22,8 @@ for scene in room courtyard corridor; do
     degenerate=$(json 'j.summary.degenerate_scans' <"$session/map/lio_stats.json")
     mean_ms=$(json 'j.summary.mean_ms.toFixed(2)' <"$session/map/lio_stats.json")
     echo "$scene: ATE $ate m, from the initial pose $unaligned m, $degenerate degenerate scans, $mean_ms ms per scan"
-    # Issue 6 asks for 5 cm in the courtyard too; today it is 2-6 cm depending on the seed, so
-    # the test holds it to 10 cm until that is fixed (the issue stays open).
+    # bench/lio_seeds.sh checks the same limits over many seeds.
     limit=0.05
-    [[ $scene == courtyard ]] && limit=0.10
     [[ $scene == corridor ]] && limit=0.30
     check "$scene: ATE RMSE $ate m is at most $limit m" below "$ate" "$limit"
     planes=$(head -c 2000 "$session/map/voxel_planes.ply" | grep -a "^element plane" | cut -d' ' -f3)

@@ -14,7 +14,8 @@ namespace livgm::mapping {
 // 0.014 deg/s/sqrt(Hz) = 2.4e-4 rad/s/sqrt(Hz), accelerometer 175 ug/sqrt(Hz) = 1.7e-3
 // m/s^2/sqrt(Hz)), a little above for the model's own errors. Inflating them much costs
 // accuracy where the scene leaves a direction unconstrained: there only the IMU carries the
-// pose (courtyard sessions: 2-5 cm ATE at these values, 10-15 cm at ten times them).
+// pose (in a courtyard whose facades were perfectly flat, walks that saw only the ground and
+// one facade for seconds: 2-5 cm ATE at these values, 10-15 cm at ten times them).
 struct ImuNoise {
     double gyroSigma = 4e-4;      // rad/s/sqrt(Hz)
     double accelSigma = 2e-3;     // m/s^2/sqrt(Hz)
