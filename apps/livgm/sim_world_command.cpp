@@ -16,6 +16,7 @@
 #include "livgm/recorder/log_writer.hpp"
 #include "livgm/recorder/session.hpp"
 #include "livgm/sim/ground_truth.hpp"
+#include "livgm/sim/scene.hpp"
 #include "livgm/version.hpp"
 
 namespace livgm::apps {
@@ -29,6 +30,7 @@ struct SimWorldArgs {
     std::string out = "out";
     std::string trajectory = "handheld_walk";
     std::string compression = "zstd";
+    double structureSpacingM = 0.01;  // one ground-truth point per cm²: fine enough for 1 cm errors
     int64_t startSeconds =
         1'767'225'600;  // 2026-01-01T00:00:00Z: fixed, so a seed repeats byte for byte
 };
@@ -118,8 +120,8 @@ int simWorld(const SimWorldArgs& a) {
         !s.isOk()) {
         return fail(1, s.message());
     }
-    auto points =
-        sim::writeStructurePly(world.value()->scene(), 0.01, dir.value() + "/gt/structure.ply");
+    auto points = sim::writeStructurePly(world.value()->scene(), a.structureSpacingM,
+                                         dir.value() + "/gt/structure.ply");
     if (!points.isOk()) return fail(1, points.status().message());
     std::error_code ec;
     std::filesystem::copy_file(world.value()->scene().sourceFile, dir.value() + "/gt/scene.yaml",
@@ -152,9 +154,9 @@ int simWorld(const SimWorldArgs& a) {
 
 Command addSimWorldCommand(CLI::App& app) {
     auto a = std::make_shared<SimWorldArgs>();
-    app.add_option("--scene", a->scene,
-                   "A scene of sim/scenes/: box_room, room, corridor, courtyard")
-        ->required();
+    std::string scenes;
+    for (const auto& n : sim::sceneNames()) scenes += (scenes.empty() ? "" : ", ") + n;
+    app.add_option("--scene", a->scene, "A scene of sim/scenes/: " + scenes)->required();
     app.add_option("--rig", a->rig, "Rig description; every device is simulated")->required();
     app.add_option("--duration", a->duration, "Length of the session")->capture_default_str();
     app.add_option("--seed", a->seed, "Seed of the walk's gait and of every sensor's noise")
@@ -166,6 +168,11 @@ Command addSimWorldCommand(CLI::App& app) {
         ->check(CLI::IsMember({"handheld_walk", "waypoints", "circle_walk", "still"}))
         ->capture_default_str();
     app.add_option("--compression", a->compression, "Chunk compression: zstd, lz4 or none")
+        ->capture_default_str();
+    app.add_option(
+           "--structure-spacing", a->structureSpacingM,
+           "Spacing of the points of gt/structure.ply, m (a 200 m street at 1 cm is 2.4 GB)")
+        ->check(CLI::Range(0.005, 1.0))
         ->capture_default_str();
     app.add_option("--start", a->startSeconds, "Rig time of the first sample, seconds since 1970")
         ->capture_default_str();

@@ -43,7 +43,7 @@ check "the export explains itself" grep -q "float32" "$work/export/README.md"
 out=$("$livgm" sim export "$work/nowhere" --out "$work/x" 2>&1); rc=$?
 check "export of a missing session is exit 2" bash -c "[[ $rc -eq 2 ]] && grep -q 'pass a session folder' <<<'$out'"
 out=$("$livgm" sim world --scene atlantis --rig "$src/hw/rigs/sim.yaml" --out "$work/x" 2>&1); rc=$?
-check "an unknown scene is exit 2 and lists the scenes" bash -c "[[ $rc -eq 2 ]] && grep -q 'the scenes are: box_room, corridor, courtyard, room' <<<'$out'"
+check "an unknown scene is exit 2 and lists the scenes" bash -c "[[ $rc -eq 2 ]] && grep -q 'the scenes are: box_room, corridor, courtyard, room, street' <<<'$out'"
 out=$("$livgm" sim world --scene room --rig "$src/hw/rigs/avia.yaml" --out "$work/x" 2>&1); rc=$?
 check "a real device cannot be simulated offline" bash -c "[[ $rc -eq 2 ]] && grep -q 'is a real device' <<<'$out'"
 echo "$pass passed, $failures failed"

@@ -27,7 +27,7 @@ std::shared_ptr<const Scene> scene(const std::string& name) {
 
 TEST(Scenes, TheShippedScenesLoad) {
     const auto names = sceneNames();
-    for (const char* expected : {"box_room", "room", "corridor", "courtyard"}) {
+    for (const char* expected : {"box_room", "room", "corridor", "courtyard", "street"}) {
         EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
         EXPECT_GE(scene(expected)->shapes.size(), 6u) << expected;
     }
@@ -111,9 +111,9 @@ TEST(Scenes, MistakesNameTheFileLineAndKey) {
 
     const auto unknown = loadNamedScene("atlantis");
     ASSERT_FALSE(unknown.isOk());
-    EXPECT_NE(
-        unknown.status().message().find("the scenes are: box_room, corridor, courtyard, room"),
-        std::string::npos)
+    EXPECT_NE(unknown.status().message().find(
+                  "the scenes are: box_room, corridor, courtyard, room, street"),
+              std::string::npos)
         << unknown.status().message();
 }
 

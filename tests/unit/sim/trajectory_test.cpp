@@ -40,7 +40,7 @@ TEST_P(HandheldWalkIn, WalksAtAPersonsPaceAfterOneSecondStill) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HandheldWalkIn,
-                         ::testing::Values("room", "courtyard", "box_room"));
+                         ::testing::Values("room", "courtyard", "box_room", "street"));
 
 TEST(ScriptedPath, FollowsTheRigFilesWaypointsWithoutAGait) {
     core::WorldDescription d;
