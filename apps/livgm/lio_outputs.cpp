@@ -48,6 +48,7 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("scan_backwards", w.scanBackwards)
         .field("scans_before_initialisation", w.scansWithoutImu)
         .field("unmatched_scans", w.unmatchedScans)
+        .field("moving_start", w.movingStart)
         .endObject();
     j.key("memory").beginArray();
     for (const auto& m : memory) {
@@ -117,6 +118,13 @@ core::Status writeLioOutputs(const std::string& dir, const mapping::LidarInertia
             "{} scans going back in time, {} unmatched scans (see lio_stats.json)",
             w.emptyScans, w.nanPoints, w.imuGaps, w.imuBackwards, w.scanBackwards,
             w.unmatchedScans);
+    }
+    if (w.movingStart) {
+        spdlog::warn(
+            "lio: the rig was not still at the start (none of the first {:.1f} s), so its speed "
+            "and tilt were guessed and the trajectory may be wrong from the start: hold the rig "
+            "still for a moment (0.1 s is enough) before walking off",
+            mapping::LioConfig{}.maxWaitForStillSeconds);
     }
     return core::Status::ok();
 }

@@ -80,7 +80,7 @@ void LidarInertialOdometry::processReadyScans() {
         } else if (end <= filterTimeNs_) {
             // Taken while the IMU was initialising: if the rig stood still they are a good
             // first map, seen from the initial pose.
-            if (startedStill_) {
+            if (startedStill_ && scan.header.stamp.nanoseconds() >= stillStartNs_) {
                 insertAtInitialPose(scan);
             } else {
                 ++warnings_.scansWithoutImu;
@@ -93,40 +93,63 @@ void LidarInertialOdometry::processReadyScans() {
 }
 
 void LidarInertialOdometry::initialise() {
-    if (imu_.size() < 2 ||
-        (imu_.back().stampNs - imu_.front().stampNs) * 1e-9 < config_.initSeconds) {
-        return;
+    // imu_ holds every sample since the first; stillFrom_ starts the current still run.
+    const size_t newest = imu_.size() - 1;
+    const auto seconds = [&](size_t a, size_t b) {
+        return (imu_[b].stampNs - imu_[a].stampNs) * 1e-9;
+    };
+    if (newest > stillFrom_) {
+        Eigen::Vector3d accel = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
+        for (size_t i = stillFrom_; i < newest; ++i) accel += imu_[i].accel, gyro += imu_[i].gyro;
+        const double n = static_cast<double>(newest - stillFrom_);
+        const bool moved = (imu_[newest].gyro - gyro / n).norm() > config_.stillGyroRadS ||
+                           (imu_[newest].accel - accel / n).norm() > config_.stillAccelMS2;
+        if (moved) {
+            // The run ends before this sample: long enough, it starts the filter.
+            if (seconds(stillFrom_, newest - 1) >= config_.minStillSeconds) {
+                return startFilter(stillFrom_, newest - 1, true);
+            }
+            stillFrom_ = newest;
+        } else if (seconds(stillFrom_, newest) >= config_.initSeconds) {
+            return startFilter(stillFrom_, newest, true);
+        }
     }
+    if (seconds(0, newest) >= config_.maxWaitForStillSeconds) {
+        size_t first = newest;
+        while (first > 0 && seconds(first - 1, newest) <= config_.initSeconds) --first;
+        startFilter(first, newest, false);
+    }
+}
+
+void LidarInertialOdometry::startFilter(size_t first, size_t last, bool still) {
     Eigen::Vector3d accel = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
-    for (const auto& s : imu_) accel += s.accel, gyro += s.gyro;
-    accel /= imu_.size(), gyro /= imu_.size();
-    double gyroSpread = 0;
-    for (const auto& s : imu_) gyroSpread = std::max(gyroSpread, (s.gyro - gyro).norm());
+    for (size_t i = first; i <= last; ++i) accel += imu_[i].accel, gyro += imu_[i].gyro;
+    accel /= static_cast<double>(last - first + 1), gyro /= static_cast<double>(last - first + 1);
 
     NavState x;
     // At rest the accelerometer measures -gravity: it points up. Yaw is free; keep it zero.
     x.rotation =
         Eigen::Quaterniond::FromTwoVectors(accel, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     x.gravity = Eigen::Vector3d(0, 0, -accel.norm());
-    // A rig that turns while it starts gives no gyro bias; the filter finds it later.
-    double accelSpread = 0;
-    for (const auto& s : imu_) accelSpread = std::max(accelSpread, (s.accel - accel).norm());
-    const bool still = gyroSpread < 0.05 && accelSpread < 0.3;
-    startedStill_ = still;
+    // A rig that moves gives no gyro bias; the filter finds it later.
     if (still) x.gyroBias = gyro;
+    startedStill_ = still;
+    warnings_.movingStart = !still;
+    stillStartNs_ = imu_[first].stampNs;
     StateCov p = StateCov::Zero();
     p.block<3, 3>(0, 0).diagonal() << 1e-3, 1e-3, 1e-6;  // tilt from gravity; yaw defines the world
     p.block<3, 3>(3, 3).diagonal().setConstant(1e-6);    // the origin of the world
     p.block<3, 3>(6, 6).diagonal().setConstant(still ? 1e-2 : 1.0);
     p.block<3, 3>(9, 9).diagonal().setConstant(still ? 1e-6 : 1e-4);
     p.block<3, 3>(12, 12).diagonal().setConstant(1e-4);
-    // Gravity's size and direction come from the accelerometer average; the filter refines
-    // them only a little, or it would trade tilt for gravity.
-    p.block<3, 3>(15, 15).diagonal().setConstant(1e-4);
+    // Gravity's size and direction come from the accelerometer average; from a still rig the
+    // filter refines them only a little, or it would trade tilt for gravity. A moving rig's
+    // average holds its accelerations too (a few degrees of tilt): there the scans must find it.
+    p.block<3, 3>(15, 15).diagonal().setConstant(still ? 1e-4 : 1e-2);
     filter_.emplace(x, p, config_.imu);
-    filterTimeNs_ = imu_.back().stampNs;
-    // The last sample starts the next propagation.
-    while (imu_.size() > 1) imu_.pop_front();
+    filterTimeNs_ = imu_[last].stampNs;
+    // The last sample of the window starts the propagation; later ones are still to come.
+    imu_.erase(imu_.begin(), imu_.begin() + static_cast<std::ptrdiff_t>(last));
 }
 
 std::optional<Eigen::Vector3d> LidarInertialOdometry::usable(const core::LidarPoint& p) {
@@ -234,8 +257,8 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
 
     // World points with their covariance: the point's own and, through the pose's uncertainty,
     // what the pose does not know (wide after an IMU gap, so that the match gates open).
-    const auto toWorld = [&](const NavState& x) {
-        const StateCov& p = filter_->covariance();
+    const auto toWorld = [&](const NavState& x, bool withPoseUncertainty = true) {
+        const StateCov p = withPoseUncertainty ? filter_->covariance() : StateCov::Zero();
         const Eigen::Matrix3d rotationCov = p.block<3, 3>(0, 0);
         const Eigen::Matrix3d positionCov = p.block<3, 3>(3, 3);
         std::vector<UncertainPoint> world;
@@ -269,8 +292,9 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
         if (result.constraints == 0) ++warnings_.unmatchedScans;
     }
     // Into the map the points go with the pose's uncertainty too (VoxelMap does the same): a
-    // plane built while the pose was poorly known must not claim more than it knows.
-    map_.insert(toWorld(filter_->state()));
+    // plane built while the pose was poorly known must not claim more than it knows. The first
+    // scan of an empty map defines the world, so its pose is exact by definition.
+    map_.insert(toWorld(filter_->state(), !mapEmpty_));
     mapEmpty_ = false;
     if (config_.evictEvery > 0 && stats_.size() % config_.evictEvery == 0) {
         map_.evictFarFrom(filter_->state().position);

@@ -92,6 +92,44 @@ TEST(LioRobustness, ACorruptedSessionIsSkippedAndCountedNeverACrashOrAJump) {
     EXPECT_LT(largestStep(lio.trajectory()), 0.4);
 }
 
+// The LIO on the session's stream from `fromSeconds` on.
+LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double fromSeconds) {
+    const int64_t start =
+        messages.front().header().stamp.nanoseconds() + static_cast<int64_t>(fromSeconds * 1e9);
+    LidarInertialOdometry lio({});
+    for (const auto& m : messages) {
+        if (m.header().stamp.nanoseconds() >= start) lio.consume(m);
+    }
+    return lio;
+}
+
+// Issue 6, point 2: no long static start. The walk stands still for its first second and then
+// sets off; starting the stream later leaves the LIO 0.5, 0.3, 0.1 s or nothing of that second.
+TEST(LioStart, AStillMomentOfATenthOfASecondOrTheWalkOffItselfIsEnough) {
+    const auto messages = readMessages();
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
+    for (const double from : {0.5, 0.7, 0.9, 1.0}) {
+        const auto lio = runFrom(messages, from);
+        const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+        ASSERT_TRUE(errors.isOk()) << errors.status().message();
+        std::printf("%.1f s still: ATE %.4f m over %zu poses\n", 1 - from, errors->ateRmseM,
+                    errors->matched);
+        EXPECT_FALSE(lio.warnings().movingStart) << "from " << from << " s";
+        EXPECT_GT(errors->matched, 550u) << "from " << from << " s";
+        EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
+        EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+    }
+}
+
+// Started mid-stride the rig is never still: the LIO starts anyway after a while and says so.
+// (Its accuracy from such a start is not assured: see the README.)
+TEST(LioStart, ARigThatIsNeverStillIsReportedAsAMovingStart) {
+    const auto lio = runFrom(readMessages(), 5.0);
+    EXPECT_TRUE(lio.warnings().movingStart);
+    EXPECT_GT(lio.trajectory().size(), 400u);
+}
+
 }  // namespace
 }  // namespace livgm::mapping
 

@@ -27,7 +27,15 @@ struct LioConfig {
     double blindM = 0.3;            // points nearer than this are the rig itself
     double downsampleM = 0.2;       // one point per cell of this size enters the update
     int maxIterations = 5;
-    double initSeconds = 0.5;       // of IMU data averaged for gravity and gyro bias
+    // The filter starts from a still moment of the IMU: its average gives gravity's direction
+    // and the gyro bias. The window closes after initSeconds, or when the rig starts to move
+    // after at least minStillSeconds; a rig that is not still within maxWaitForStillSeconds
+    // starts moving, from the last initSeconds (counted in the warnings).
+    double initSeconds = 0.5;
+    double minStillSeconds = 0.1;
+    double maxWaitForStillSeconds = 2.0;
+    double stillGyroRadS = 0.05;  // a sample this far from the window's mean ends the stillness
+    double stillAccelMS2 = 0.15;
     double maxImuGapS = 0.05;       // a longer gap between IMU samples is reported
     double degenerateBelow = 0.02;  // position conditioning under this marks a scan degenerate
     int evictEvery = 20;            // scans between local-map evictions
@@ -57,6 +65,7 @@ struct LioWarnings {
     uint64_t scansWithoutImu = 0;  // scans before the IMU could initialise the filter (a rig
                                    // that started moving; a still start maps them)
     uint64_t unmatchedScans = 0;   // scans with no point matched (kept on the IMU alone)
+    bool movingStart = false;      // never still at the start: velocity and tilt were guesses
 };
 
 class LidarInertialOdometry {
@@ -88,7 +97,9 @@ class LidarInertialOdometry {
         Eigen::Vector3d position, velocity, accelWorld, gyro;
     };
     void processReadyScans();
+    // Starts the filter once the IMU samples allow it (see LioConfig::initSeconds).
     void initialise();
+    void startFilter(size_t first, size_t last, bool still);
     void processScan(const core::PointCloud& scan, int64_t endNs);
     void insertAtInitialPose(const core::PointCloud& scan);
     // The point, if it is finite (else counted) and beyond the blind distance.
@@ -117,6 +128,8 @@ class LidarInertialOdometry {
     int64_t lastScanEndNs_ = 0;
     bool mapEmpty_ = true;
     bool startedStill_ = false;
+    size_t stillFrom_ = 0;      // in imu_, before the filter starts: the current still run
+    int64_t stillStartNs_ = 0;  // of the run the filter started from
     Trajectory trajectory_;
     std::vector<ScanStats> stats_;
     LioWarnings warnings_;
