@@ -139,7 +139,9 @@ void LidarInertialOdometry::startFilter(size_t first, size_t last, bool still) {
     StateCov p = StateCov::Zero();
     p.block<3, 3>(0, 0).diagonal() << 1e-3, 1e-3, 1e-6;  // tilt from gravity; yaw defines the world
     p.block<3, 3>(3, 3).diagonal().setConstant(1e-6);    // the origin of the world
-    p.block<3, 3>(6, 6).diagonal().setConstant(still ? 1e-2 : 1.0);
+    // An IMU cannot tell still from a steady pace: even a "still" start may be moving slowly
+    // (the first steps of a walk-off); the scans find out.
+    p.block<3, 3>(6, 6).diagonal().setConstant(still ? 0.25 : 1.0);
     p.block<3, 3>(9, 9).diagonal().setConstant(still ? 1e-6 : 1e-4);
     p.block<3, 3>(12, 12).diagonal().setConstant(1e-4);
     // Gravity's size and direction come from the accelerometer average; from a still rig the
@@ -225,6 +227,8 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
     const int64_t start = scan.header.stamp.nanoseconds();
     const auto poses = propagateTo(endNs);
     const NavState& end = filter_->state();
+    const Eigen::Matrix3d velocityCovImu =
+        end.rotation.transpose() * filter_->covariance().block<3, 3>(6, 6) * end.rotation;
     stats.stampNs = filterTimeNs_;
 
     // Undistort every point into the IMU frame at the end of the scan, keeping one per cell.
@@ -249,9 +253,13 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
         const Eigen::Vector3d imu = end.rotation.transpose() * (world - end.position);
         const Eigen::Vector3i cell = (imu / config_.downsampleM).array().floor().cast<int>();
         if (!cells.insert(cell).second) continue;
-        const Eigen::Matrix3d cov =
+        Eigen::Matrix3d cov =
             rIl * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
             rIl.transpose();
+        // The point was moved to the end of the scan with the velocity the filter has: what it
+        // does not know of it (much, at a start) the point does not know of its place.
+        const double beforeEnd = (endNs - t) * 1e-9;
+        cov += beforeEnd * beforeEnd * velocityCovImu;
         points.push_back({imu, cov});
     }
 
