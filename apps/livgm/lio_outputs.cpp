@@ -124,7 +124,7 @@ core::Status writeLioOutputs(const std::string& dir, const mapping::LidarInertia
             "lio: the rig was not still at the start (none of the first {:.1f} s), so its speed "
             "and tilt were guessed and the trajectory may be wrong from the start: hold the rig "
             "still for a moment (0.1 s is enough) before walking off",
-            mapping::LioConfig{}.maxWaitForStillSeconds);
+            lio.config().maxWaitForStillSeconds);
     }
     return core::Status::ok();
 }

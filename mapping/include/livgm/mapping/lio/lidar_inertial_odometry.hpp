@@ -84,6 +84,7 @@ class LidarInertialOdometry {
     const LioWarnings& warnings() const { return warnings_; }
     const VoxelMap& map() const { return map_; }
     bool initialised() const { return filter_.has_value(); }
+    const LioConfig& config() const { return config_; }
 
   private:
     struct ImuSample {
