@@ -47,7 +47,12 @@ for scene in "${scenes[@]}"; do
 done
 wait
 
-cat "$out"/*.result | node -e '
+# Only this run's results: OUT_DIR may hold results of other seeds from another build.
+results=()
+for scene in "${scenes[@]}"; do
+    for ((seed = first; seed < first + count; ++seed)); do results+=("$out/$scene-$seed.result"); done
+done
+cat "${results[@]}" | node -e '
 const limit = { room: 0.05, courtyard: 0.05, corridor: 0.30 };
 const rows = require("fs").readFileSync(0, "utf8").trim().split("\n").map((l) => l.split(" "));
 const scenes = [...new Set(rows.map((r) => r[0]))];
