@@ -49,6 +49,8 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("scans_before_initialisation", w.scansWithoutImu)
         .field("unmatched_scans", w.unmatchedScans)
         .field("moving_start", w.movingStart)
+        .field("started_from_scans", w.startedFromScans)
+        .field("bootstrap_failure", w.bootstrapFailure)
         .endObject();
     j.key("memory").beginArray();
     for (const auto& m : memory) {
@@ -121,12 +123,18 @@ core::Status writeLioOutputs(const std::string& dir, const mapping::LidarInertia
             w.emptyScans, w.nanPoints, w.imuGaps, w.imuBackwards, w.scanBackwards,
             w.unmatchedScans);
     }
-    if (w.movingStart) {
-        spdlog::warn(
-            "lio: the rig was not still at the start (none of the first {:.1f} s), so its speed "
-            "and tilt were guessed and the trajectory may be wrong from the start: hold the rig "
-            "still for a moment (0.1 s is enough) before walking off",
+    if (w.startedFromScans) {
+        spdlog::info(
+            "lio: the rig was moving at the start (not still within {:.1f} s): its speed and "
+            "tilt came from the first scans registered to each other",
             lio.config().maxWaitForStillSeconds);
+    } else if (w.movingStart) {
+        spdlog::warn(
+            "lio: the rig was not still at the start (none of the first {:.1f} s) and its first "
+            "scans gave no start ({}), so its speed and tilt were guessed from the IMU and the "
+            "trajectory may be wrong from the start: hold the rig still for a moment (0.1 s is "
+            "enough) before walking off",
+            lio.config().maxWaitForStillSeconds, w.bootstrapFailure);
     }
     return core::Status::ok();
 }

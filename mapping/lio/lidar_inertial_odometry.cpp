@@ -115,10 +115,98 @@ void LidarInertialOdometry::initialise() {
         }
     }
     if (seconds(0, newest) >= config_.maxWaitForStillSeconds) {
-        // A rig in motion: every sample of the wait, so that the gait's accelerations (a step
-        // is about half a second, the sway twice that) average out.
+        if (startFromMotion()) return;
+        // A rig in motion whose scans gave no start: every sample of the wait, so that the
+        // gait's accelerations (a step is about half a second, the sway twice that) average out.
         startFilter(0, newest, false);
     }
+}
+
+bool LidarInertialOdometry::startFromMotion() {
+    const auto started = std::chrono::steady_clock::now();
+    const int64_t firstImu = imu_.front().stampNs, lastImu = imu_.back().stampNs;
+    const Eigen::Matrix3d rIl = config_.imuFromLidar.linear();
+    std::vector<BootstrapScan> scans;
+    size_t covered = 0;  // waiting scans that end within the IMU's wait
+    size_t beforeImu = 0;
+    for (const auto& waiting : scans_) {
+        if (waiting.endNs > lastImu) break;
+        ++covered;
+        const int64_t start = waiting.scan.header.stamp.nanoseconds();
+        if (start < firstImu) {
+            ++beforeImu;
+            continue;
+        }
+        BootstrapScan scan{waiting.endNs, {}};
+        for (const auto& lp : waiting.scan.points) {
+            const auto point = usable(lp);
+            if (!point) continue;
+            scan.points.push_back(
+                {start + lp.offsetNs, config_.imuFromLidar * *point,
+                 rIl * lidarPointCovariance(*point, config_.rangeSigmaM, config_.bearingSigmaDeg) *
+                     rIl.transpose()});
+        }
+        scans.push_back(std::move(scan));
+    }
+    BootstrapConfig bootstrap;
+    bootstrap.map = config_.map;
+    bootstrap.downsampleM = config_.downsampleM;
+    const double gravityNorm = config_.gravityMS2;
+    const BootstrapResult result = bootstrapFromMotion(
+        std::vector<ImuSample>(imu_.begin(), imu_.end()), scans, gravityNorm, bootstrap);
+    if (!result.ok) {
+        warnings_.bootstrapFailure = result.why;
+        return false;
+    }
+
+    NavState x;
+    x.rotation = result.poses.back().rotation;
+    x.position = result.poses.back().position;
+    x.velocity = result.velocity;
+    x.gravity = Eigen::Vector3d(0, 0, -gravityNorm);
+    StateCov p = StateCov::Zero();
+    // The registrations fix attitude and place well (about 0.5 degrees, 1 cm), the velocity
+    // as well as the solution says (poorly along a direction the scans left open, where the
+    // filter must find it later); the biases are unknown, as on any moving start.
+    p.block<3, 3>(0, 0).diagonal().setConstant(1e-4);
+    p.block<3, 3>(3, 3).diagonal().setConstant(1e-4);
+    p.block<3, 3>(6, 6) = result.velocityCov + 1e-4 * Eigen::Matrix3d::Identity();
+    p.block<3, 3>(9, 9).diagonal().setConstant(1e-4);
+    p.block<3, 3>(12, 12).diagonal().setConstant(1e-4);
+    // Gravity's direction is as uncertain as the solution says; its size is given.
+    Eigen::Matrix3d gravityCov = result.gravityCov;
+    gravityCov.row(2).setZero();
+    gravityCov.col(2).setZero();
+    p.block<3, 3>(15, 15) = gravityCov + 1e-4 * Eigen::Matrix3d::Identity();
+    filter_.emplace(x, p, config_.imu);
+    startedStill_ = false;
+    warnings_.movingStart = true;
+    warnings_.startedFromScans = true;
+    warnings_.scansWithoutImu += beforeImu;
+    const double perScan =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() /
+        static_cast<double>(result.poses.size());
+    for (size_t k = 0; k < result.poses.size(); ++k) {
+        const BootstrapPose& pose = result.poses[k];
+        map_.insert(result.registered[k]);
+        keepPoints(result.registered[k]);
+        Eigen::Isometry3d worldFromImu = Eigen::Isometry3d::Identity();
+        worldFromImu.linear() = pose.rotation;
+        worldFromImu.translation() = pose.position;
+        trajectory_.push_back({pose.stampNs, worldFromImu * config_.bodyFromImu.inverse()});
+        ScanStats stats;
+        stats.stampNs = pose.stampNs;
+        stats.seconds = perScan;
+        stats.pointsIn = pose.pointsIn;
+        stats.pointsUsed = pose.pointsUsed;
+        stats_.push_back(stats);
+    }
+    mapEmpty_ = false;
+    filterTimeNs_ = result.poses.back().stampNs;
+    // The propagation starts from the sample at or just before the filter's time.
+    while (imu_.size() > 1 && imu_[1].stampNs <= filterTimeNs_) imu_.pop_front();
+    scans_.erase(scans_.begin(), scans_.begin() + static_cast<std::ptrdiff_t>(covered));
+    return true;
 }
 
 // The mean specific force over imu_[first..last], each sample turned into the body frame of

@@ -92,15 +92,12 @@ TEST(LioRobustness, ACorruptedSessionIsSkippedAndCountedNeverACrashOrAJump) {
     EXPECT_LT(largestStep(lio.trajectory()), 0.4);
 }
 
+LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double fromSeconds,
+                              double noScansFor);
+
 // The LIO on the session's stream from `fromSeconds` on.
 LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double fromSeconds) {
-    const int64_t start =
-        messages.front().header().stamp.nanoseconds() + static_cast<int64_t>(fromSeconds * 1e9);
-    LidarInertialOdometry lio({});
-    for (const auto& m : messages) {
-        if (m.header().stamp.nanoseconds() >= start) lio.consume(m);
-    }
-    return lio;
+    return runFrom(messages, fromSeconds, 0);
 }
 
 // Issue 6, point 2: no long static start. The walk stands still for its first second and then
@@ -122,11 +119,57 @@ TEST(LioStart, AStillMomentOfATenthOfASecondOrTheWalkOffItselfIsEnough) {
     }
 }
 
-// Started mid-stride the rig is never still: the LIO starts anyway after a while and says so.
-// (Its accuracy from such a start is not assured: see the README.)
-TEST(LioStart, ARigThatIsNeverStillIsReportedAsAMovingStart) {
+// The LIO on the session's stream from `fromSeconds` on, without the scans of the `noScansFor`
+// seconds after that.
+LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double fromSeconds,
+                              double noScansFor) {
+    const int64_t start =
+        messages.front().header().stamp.nanoseconds() + static_cast<int64_t>(fromSeconds * 1e9);
+    const int64_t scansFrom = start + static_cast<int64_t>(noScansFor * 1e9);
+    LidarInertialOdometry lio({});
+    for (const auto& m : messages) {
+        const int64_t t = m.header().stamp.nanoseconds();
+        if (t < start || (m.topic == "/livox/lidar" && t < scansFrom)) continue;
+        lio.consume(m);
+    }
+    return lio;
+}
+
+// Issue 11, point 2. Started mid-stride the rig is never still: after the 2 s wait the first
+// scans, registered to each other, give the velocity and gravity. The start is close (its
+// first 3 s: 4.6 cm, most of it one 10 cm slip of the registrations 0.7 s into the wait) and
+// the rest follows (2.3 cm); the 30-start test of the issue is bench/lio_moving_start.sh.
+TEST(LioStart, ARigThatIsNeverStillStartsFromItsFirstScans) {
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
     const auto lio = runFrom(readMessages(), 5.0);
     EXPECT_TRUE(lio.warnings().movingStart);
+    EXPECT_TRUE(lio.warnings().startedFromScans) << lio.warnings().bootstrapFailure;
+    ASSERT_GT(lio.trajectory().size(), 500u);
+    // The poses of the start are kept: the trajectory begins with the first scan after 5 s.
+    const double firstPose =
+        (lio.trajectory().front().stampNs - gt->front().stampNs) * 1e-9;
+    EXPECT_LT(firstPose, 5.25);
+    const Trajectory start(lio.trajectory().begin(), lio.trajectory().begin() + 30);
+    const auto startErrors = compareTrajectories(gt.value(), start);
+    ASSERT_TRUE(startErrors.isOk()) << startErrors.status().message();
+    const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+    ASSERT_TRUE(errors.isOk()) << errors.status().message();
+    std::printf("from 5 s: first 3 s ATE %.4f m, whole run ATE %.4f m\n", startErrors->ateRmseM,
+                errors->ateRmseM);
+    EXPECT_LT(startErrors->ateRmseM, 0.06);
+    EXPECT_LT(errors->ateRmseM, 0.10);
+    EXPECT_LT(largestStep(lio.trajectory()), 0.4);
+}
+
+// Without scans in the wait there is nothing to register: the LIO starts from the IMU alone,
+// says why, and keeps going.
+TEST(LioStart, AMovingStartWithoutScansFallsBackToTheImuAndSaysWhy) {
+    const auto lio = runFrom(readMessages(), 5.0, 2.5);
+    EXPECT_TRUE(lio.warnings().movingStart);
+    EXPECT_FALSE(lio.warnings().startedFromScans);
+    EXPECT_NE(lio.warnings().bootstrapFailure.find("scans to start from"), std::string::npos)
+        << lio.warnings().bootstrapFailure;
     EXPECT_GT(lio.trajectory().size(), 400u);
 }
 

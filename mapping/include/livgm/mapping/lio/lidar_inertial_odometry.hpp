@@ -16,6 +16,7 @@
 #include "livgm/core/messages.hpp"
 #include "livgm/mapping/eval/tum_trajectory.hpp"
 #include "livgm/mapping/lio/ieskf.hpp"
+#include "livgm/mapping/lio/motion_bootstrap.hpp"
 #include "livgm/mapping/voxelmap/voxel_map.hpp"
 
 namespace livgm::mapping {
@@ -34,10 +35,15 @@ struct LioConfig {
     // The filter starts from a still moment of the IMU: its average gives gravity's direction
     // and the gyro bias. The window closes after initSeconds, or when the rig starts to move
     // after at least minStillSeconds; a rig that is not still within maxWaitForStillSeconds
-    // starts moving, from every sample of that wait (counted in the warnings).
+    // starts moving: from its first scans registered to each other (motion_bootstrap.hpp),
+    // or where those do not hold, from every IMU sample of that wait (both in the warnings).
     double initSeconds = 0.5;
     double minStillSeconds = 0.1;
     double maxWaitForStillSeconds = 2.0;
+    // Gravity's size where the rig was never still: the mean specific force of a walk is not
+    // it (a 2 s walk's came out 1 % high), so the local value is given (9.78 at the equator to
+    // 9.83 at the poles; the filter refines it a little).
+    double gravityMS2 = 9.81;
     double stillGyroRadS = 0.05;  // a sample this far from the window's mean ends the stillness
     double stillAccelMS2 = 0.15;
     double maxImuGapS = 0.05;       // a longer gap between IMU samples is reported
@@ -69,7 +75,12 @@ struct LioWarnings {
     uint64_t scansWithoutImu = 0;  // scans before the IMU could initialise the filter (a rig
                                    // that started moving; a still start maps them)
     uint64_t unmatchedScans = 0;   // scans with no point matched (kept on the IMU alone)
-    bool movingStart = false;      // never still at the start: velocity and tilt were guesses
+    bool movingStart = false;      // never still at the start
+    // A moving start whose velocity and gravity came from the first scans registered to each
+    // other; false with movingStart, they were guesses from the IMU alone, and
+    // bootstrapFailure says why the scans could not give them.
+    bool startedFromScans = false;
+    std::string bootstrapFailure;
 };
 
 class LidarInertialOdometry {
@@ -93,10 +104,6 @@ class LidarInertialOdometry {
     const LioConfig& config() const { return config_; }
 
   private:
-    struct ImuSample {
-        int64_t stampNs;
-        Eigen::Vector3d accel, gyro;
-    };
     Eigen::Vector3d meanSpecificForceAtLast(size_t first, size_t last) const;
     // The IMU pose at one instant of the scan, for undistortion.
     struct PoseAt {
@@ -108,6 +115,8 @@ class LidarInertialOdometry {
     // Starts the filter once the IMU samples allow it (see LioConfig::initSeconds).
     void initialise();
     void startFilter(size_t first, size_t last, bool still);
+    // A moving start from the scans of the IMU's wait; false where they do not give one.
+    bool startFromMotion();
     void processScan(const core::PointCloud& scan, int64_t endNs);
     void insertAtInitialPose(const core::PointCloud& scan);
     // The point, if it is finite (else counted) and beyond the blind distance.
