@@ -10,6 +10,9 @@ find_package(ZLIB REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+# GenICam cameras (GigE Vision, USB3 Vision); aravis-0.8.pc requires libusb-1.0's .pc too.
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 # OpenCV's image parts only: Debian's libopencv-dev, which carries the CMake config, would bring
 # VTK and Qt, so the three component packages are found by hand as one target.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

@@ -1,9 +1,14 @@
 # drivers: the device interface, the factory, and one folder per device. Drivers publish core
 # messages to the bus and never see the recorder (DESIGN.md §2).
 add_library(livgm_drivers STATIC
+    src/camera_info.cpp
     src/device.cpp
     src/device_factory.cpp
     src/periodic_device.cpp
+    camera/aravis_camera.cpp
+    camera/frame_clock.cpp
+    camera/genicam_settings.cpp
+    camera/pixel_format.cpp
     livox/command_channel.cpp
     livox/commands.cpp
     livox/control_frame.cpp
@@ -22,4 +27,4 @@ add_library(livgm_drivers STATIC
     sim/sim_lidar.cpp
 )
 target_include_directories(livgm_drivers PUBLIC include)
-target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE livgm_sim Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog)
+target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE livgm_sim Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog PkgConfig::ARAVIS)

@@ -67,6 +67,12 @@ add_test(NAME lio_accuracy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_accuracy.sh $<TARGET_FILE:livgm>
             ${CMAKE_CURRENT_BINARY_DIR}/work/lio)
 set_tests_properties(lio_accuracy PROPERTIES FIXTURES_REQUIRED lio_sessions)
+# The camera driver over GigE Vision to Aravis's fake camera during a recording, the fake killed
+# and restarted in the middle (issue 13, points 4 and 7).
+add_test(NAME record_gige_camera
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_gige_camera.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_gige_camera)
+set_tests_properties(record_gige_camera PROPERTIES RESOURCE_LOCK "sim_rig_ports;aravis_fake_camera" TIMEOUT 120)
 add_test(NAME record_faults
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_faults.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_faults)

@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "log_summary_json.hpp"
 #include "livgm/recorder/log_summary.hpp"
+#include "log_summary_json.hpp"
 
 namespace livgm::apps {
 namespace {
@@ -112,13 +112,24 @@ void printText(const recorder::LogSummary& s) {
     printDrops(s);
     for (const auto& d : s.devices) {
         if (d.events.empty()) continue;  // its status messages were lost with the damage
-        std::printf(
-            "device %s on %s: %llu reconnects, %llu lost packets, %llu malformed and %llu stranger "
-            "datagrams\n",
-            d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
-            static_cast<unsigned long long>(d.lostPackets),
-            static_cast<unsigned long long>(d.malformedDatagrams),
-            static_cast<unsigned long long>(d.strangerDatagrams));
+        if (d.camera) {
+            std::printf(
+                "camera %s on %s: %llu reconnects, %llu failed and %llu malformed frames, "
+                "%llu missing packets\n",
+                d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
+                static_cast<unsigned long long>(d.failedFrames),
+                static_cast<unsigned long long>(d.malformedDatagrams),
+                static_cast<unsigned long long>(d.lostPackets));
+        } else {
+            std::printf(
+                "device %s on %s: %llu reconnects, %llu lost packets, %llu malformed and %llu "
+                "stranger "
+                "datagrams\n",
+                d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
+                static_cast<unsigned long long>(d.lostPackets),
+                static_cast<unsigned long long>(d.malformedDatagrams),
+                static_cast<unsigned long long>(d.strangerDatagrams));
+        }
         for (const auto& e : d.events)
             std::printf("  %s  %s\n", utc(e.stampNs).c_str(), e.what.c_str());
     }
@@ -148,8 +159,10 @@ Command addLogInfoCommand(CLI::App& app) {
         "2 not an MCAP file or not readable.");
     return [options] {
         const auto summary = recorder::summarizeLog(options->file);
-        if (options->json) std::cout << logSummaryJson(summary);
-        else printText(summary);
+        if (options->json)
+            std::cout << logSummaryJson(summary);
+        else
+            printText(summary);
         if (summary.scan.health == recorder::FileHealth::NotMcap) {
             std::cerr << "livgm log info: " << options->file << ": " << summary.scan.detail << "\n";
             return 2;

@@ -60,7 +60,9 @@ std::string logSummaryJson(const recorder::LogSummary& s) {
         j.beginObject()
             .field("topic", d.topic)
             .field("device", d.device)
-            .field("reconnects", d.reconnects);
+            .field("kind", d.camera ? "camera" : "lidar")
+            .field("reconnects", d.reconnects)
+            .field("failed_frames", d.failedFrames);
         j.field("lost_packets", d.lostPackets).field("malformed_datagrams", d.malformedDatagrams);
         j.field("stranger_datagrams", d.strangerDatagrams)
             .field("time_sync_source", int{d.timeSyncSource});

@@ -121,10 +121,30 @@ ImuDescription readImu(ConfigMap map) {
     return imu;
 }
 
+AravisSettings readAravis(ConfigMap& map) {
+    AravisSettings a;
+    a.device = map.optionalString("device", "");
+    a.trigger = map.optionalChoice("trigger", {"free", "software", "line0"}, a.trigger);
+    a.gain = map.optionalNumber("gain", 0, 1000, -1);
+    if (auto roi = map.optionalMap("roi_offset")) {
+        a.offsetX = static_cast<uint32_t>(roi->optionalInteger("x", 0, 8192, 0));
+        a.offsetY = static_cast<uint32_t>(roi->optionalInteger("y", 0, 8192, 0));
+        roi->finish();
+    }
+    a.binning = static_cast<uint32_t>(map.optionalInteger("binning", 1, 8, 1));
+    a.packetSize = static_cast<uint32_t>(map.optionalInteger("packet_size", 0, 16384, 0));
+    a.buffers = static_cast<uint32_t>(map.optionalInteger("buffers", 2, 64, a.buffers));
+    a.whiteBalance = map.optionalChoice("white_balance", {"", "off", "once", "continuous"}, "");
+    a.required = map.optionalBool("required", false);
+    a.discoveryTimeoutS = map.optionalNumber("discovery_timeout_s", 0.1, 60, a.discoveryTimeoutS);
+    a.lostAfterS = map.optionalNumber("lost_after_s", 0.1, 60, a.lostAfterS);
+    return a;
+}
+
 CameraDescription readCamera(ConfigMap map) {
     CameraDescription camera;
     camera.name = map.requiredString("name");
-    camera.driver = map.requiredChoice("driver", kDrivers);
+    camera.driver = map.requiredChoice("driver", {"sim", "aravis"});
     camera.topicPrefix = map.optionalString("topic_prefix", camera.topicPrefix);
     camera.frameId = map.optionalString("frame_id", camera.frameId);
     camera.width = static_cast<uint32_t>(map.requiredInteger("width", 16, 8192));
@@ -143,6 +163,16 @@ CameraDescription readCamera(ConfigMap map) {
         map.optionalNumber("line_time_us", 0, 1000, camera.shutter == "rolling" ? 15 : 0);
     camera.extrinsic = readExtrinsic(map);
     camera.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
+    if (camera.driver == "aravis") {
+        auto aravis = map.optionalMap("aravis");
+        if (aravis) {
+            camera.aravis = readAravis(*aravis);
+            aravis->finish();
+        }
+        if (camera.encoding == "16UC1") {
+            map.fail("encoding", "an Aravis camera delivers bayer_rggb8, mono8 or rgb8, not depth");
+        }
+    }
     map.finish();
     return camera;
 }

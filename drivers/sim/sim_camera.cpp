@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "sim_camera.hpp"
 
+#include "livgm/drivers/camera_info.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -44,19 +46,7 @@ SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr
     }
 }
 
-core::CameraInfo SimCamera::cameraInfo() const {
-    core::CameraInfo info;
-    info.header.frameId = description_.frameId;
-    info.width = description_.width;
-    info.height = description_.height;
-    info.distortionModel = "plumb_bob";
-    info.d = description_.distortion;
-    const auto [fx, fy, cx, cy] = description_.intrinsics;
-    info.k = {fx, 0, cx, 0, fy, cy, 0, 0, 1};
-    info.r = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    info.p = {fx, 0, cx, 0, 0, fy, cy, 0, 0, 0, 1, 0};
-    return info;
-}
+core::CameraInfo SimCamera::cameraInfo() const { return cameraInfoOf(description_); }
 
 void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t firstRow,
                            uint32_t rowStep) const {

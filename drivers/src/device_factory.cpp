@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "../camera/aravis_camera.hpp"
 #include "../livox/livox_lidar.hpp"
 #include "../sim/sim_avia.hpp"
 #include "../sim/sim_camera.hpp"
@@ -95,6 +96,15 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
         devices.push_back(std::make_unique<sim::SimImu>(d, world));
     }
     for (const auto& d : rig.cameras) {
+        if (d.driver == "aravis") {
+            if (mode == DeviceMode::Offline) {
+                return core::Status(core::StatusCode::InvalidInput,
+                                    rig.sourceFile + ": camera '" + d.name +
+                                        "' is a real device; offline generation needs every device simulated");
+            }
+            devices.push_back(std::make_unique<camera::AravisCamera>(d));
+            continue;
+        }
         if (auto s = needWorld(d.name); !s.isOk()) return s;
         devices.push_back(std::make_unique<sim::SimCamera>(d, world));
     }

@@ -57,6 +57,31 @@ void noteChanges(DeviceHealth& d, const core::LidarStatus* before, const core::L
     d.timeSyncSource = now.timeSyncSource;
 }
 
+// The same for a camera's status.
+void noteChanges(DeviceHealth& d, const core::CameraStatus* before, const core::CameraStatus& now) {
+    const int64_t t = now.header.stamp.nanoseconds();
+    const uint64_t failed = now.timeouts + now.missingPacketFrames + now.aborted + now.sizeMismatches;
+    if (!before || before->connected != now.connected) {
+        // The driver's error reads "lost: <why>" when the camera went away.
+        const bool lost = now.lastError.rfind("lost: ", 0) == 0;
+        d.events.push_back({t, now.connected                ? "connected"
+                               : lost                       ? "CAMERA LOST: " + now.lastError.substr(6)
+                               : before && before->connected ? "disconnected: the driver stopped"
+                                                            : "waiting for the camera: " + now.lastError});
+    }
+    if (before && failed > d.failedFrames) {
+        d.events.push_back({t, std::to_string(failed - d.failedFrames) + " frames failed (lost packets, timeouts, aborted)"});
+    }
+    if (before && now.malformed > before->malformed) {
+        d.events.push_back({t, std::to_string(now.malformed - before->malformed) + " malformed frames: " + now.lastError});
+    }
+    d.device = now.device;
+    d.reconnects = now.reconnects;
+    d.failedFrames = failed;
+    d.lostPackets = now.missingPackets;
+    d.malformedDatagrams = now.malformed;
+}
+
 }  // namespace
 
 LogSummary summarizeLog(const std::string& path) {
@@ -67,6 +92,7 @@ LogSummary summarizeLog(const std::string& path) {
     std::map<uint16_t, uint64_t> counted;
     std::map<uint16_t, size_t> statusChannels;  // channel -> index in summary.devices
     std::map<uint16_t, core::LidarStatus> lastStatus;
+    std::map<uint16_t, core::CameraStatus> lastCameraStatus;
     std::map<uint16_t, std::vector<int64_t>> stamps;
 
     ScanCallbacks callbacks;
@@ -74,10 +100,12 @@ LogSummary summarizeLog(const std::string& path) {
     callbacks.onChannel = [&](const ChannelRecord& c) {
         byChannel[c.id] = summary.topics.size();
         summary.topics.push_back({.topic = c.topic, .schema = schemaNames[c.schemaId]});
-        if (schemaNames[c.schemaId] == "livgm_msgs/msg/LidarStatus") {
+        const bool camera = schemaNames[c.schemaId] == "livgm_msgs/msg/CameraStatus";
+        if (camera || schemaNames[c.schemaId] == "livgm_msgs/msg/LidarStatus") {
             statusChannels[c.id] = summary.devices.size();
             DeviceHealth device;
             device.topic = c.topic;
+            device.camera = camera;
             summary.devices.push_back(std::move(device));
         }
     };
@@ -96,7 +124,15 @@ LogSummary summarizeLog(const std::string& path) {
         ++t.messages;
         t.bytes += m.data.size();
         stamps[m.channelId].push_back(stamp);
-        if (const auto it = statusChannels.find(m.channelId); it != statusChannels.end()) {
+        const auto it = statusChannels.find(m.channelId);
+        if (it != statusChannels.end() && summary.devices[it->second].camera) {
+            if (const auto status = decodeCameraStatus(m.data)) {
+                const auto last = lastCameraStatus.find(m.channelId);
+                noteChanges(summary.devices[it->second],
+                            last == lastCameraStatus.end() ? nullptr : &last->second, *status);
+                lastCameraStatus[m.channelId] = *status;
+            }
+        } else if (it != statusChannels.end()) {
             if (const auto status = decodeLidarStatus(m.data)) {
                 const auto last = lastStatus.find(m.channelId);
                 noteChanges(summary.devices[it->second],

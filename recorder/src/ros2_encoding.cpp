@@ -138,6 +138,27 @@ std::vector<uint8_t> encodeCdr(const core::LidarStatus& s) {
     return w.take();
 }
 
+// Field order is recorder/msg/CameraStatus.msg's.
+std::vector<uint8_t> encodeCdr(const core::CameraStatus& s) {
+    CdrWriter w(256);
+    putHeader(w, s.header);
+    w.string(s.device);
+    w.put<uint8_t>(s.connected);
+    w.string(s.triggerMode);
+    for (uint64_t v : {s.frames, s.completed, s.failures, s.underruns, s.timeouts,
+                       s.missingPacketFrames, s.aborted, s.sizeMismatches, s.malformed,
+                       s.missingPackets, s.resentPackets, s.reconnects}) {
+        w.put<uint64_t>(v);
+    }
+    w.put<uint32_t>(s.lastFrameId);
+    w.put<int64_t>(s.lastDeviceTimeNs);
+    w.put<int64_t>(s.lastReceiveTimeNs);
+    w.put<int64_t>(s.clockOffsetNs);
+    w.put<double>(s.temperatureC);
+    w.string(s.lastError);
+    return w.take();
+}
+
 std::vector<uint8_t> encodeCdr(const core::ScanInfo& info) {
     CdrWriter w(64);
     putHeader(w, info.header);
@@ -249,6 +270,28 @@ std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr)
     return s;
 }
 
+std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::CameraStatus s;
+    s.header = readHeader(r);
+    s.device = r.string();
+    s.connected = r.get<uint8_t>();
+    s.triggerMode = r.string();
+    for (uint64_t* v : {&s.frames, &s.completed, &s.failures, &s.underruns, &s.timeouts,
+                        &s.missingPacketFrames, &s.aborted, &s.sizeMismatches, &s.malformed,
+                        &s.missingPackets, &s.resentPackets, &s.reconnects}) {
+        *v = r.get<uint64_t>();
+    }
+    s.lastFrameId = r.get<uint32_t>();
+    s.lastDeviceTimeNs = r.get<int64_t>();
+    s.lastReceiveTimeNs = r.get<int64_t>();
+    s.clockOffsetNs = r.get<int64_t>();
+    s.temperatureC = r.get<double>();
+    s.lastError = r.string();
+    if (!r.ok()) return std::nullopt;
+    return s;
+}
+
 std::optional<core::CompressedImage> decodeCompressedImage(std::span<const uint8_t> cdr) {
     CdrReader r(cdr);
     core::CompressedImage image;
@@ -310,6 +353,7 @@ std::optional<core::Payload> decodePayload(const std::string& schema,
     if (schema == schemas::cameraInfo().name) return shared(decodeCameraInfo(cdr), received);
     if (schema == schemas::lidarStatus().name) return shared(decodeLidarStatus(cdr), received);
     if (schema == schemas::scanInfo().name) return shared(decodeScanInfo(cdr), received);
+    if (schema == schemas::cameraStatus().name) return shared(decodeCameraStatus(cdr), received);
     return std::nullopt;
 }
 
@@ -327,6 +371,7 @@ const Ros2Schema& schemaOf(const core::CompressedImage&) { return schemas::compr
 const Ros2Schema& schemaOf(const core::CameraInfo&) { return schemas::cameraInfo(); }
 const Ros2Schema& schemaOf(const core::LidarStatus&) { return schemas::lidarStatus(); }
 const Ros2Schema& schemaOf(const core::ScanInfo&) { return schemas::scanInfo(); }
+const Ros2Schema& schemaOf(const core::CameraStatus&) { return schemas::cameraStatus(); }
 
 }  // namespace
 

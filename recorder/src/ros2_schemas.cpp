@@ -95,6 +95,12 @@ const Ros2Schema& lidarStatus() {
     return s;
 }
 
+const Ros2Schema& cameraStatus() {
+    static const Ros2Schema s =
+        compose("livgm_msgs/msg/CameraStatus", cameraStatusMsg(), kHeaderDeps);
+    return s;
+}
+
 const Ros2Schema& scanInfo() {
     static const Ros2Schema s = compose("livgm_msgs/msg/ScanInfo", scanInfoMsg(), kHeaderDeps);
     return s;

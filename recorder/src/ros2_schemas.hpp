@@ -13,9 +13,11 @@ const Ros2Schema& compressedImage();
 const Ros2Schema& cameraInfo();
 const Ros2Schema& lidarStatus();
 const Ros2Schema& scanInfo();
+const Ros2Schema& cameraStatus();
 
 // The text of recorder/msg/LidarStatus.msg, generated at build time.
 const char* lidarStatusMsg();
 const char* scanInfoMsg();
+const char* cameraStatusMsg();
 
 }  // namespace livgm::recorder::schemas

@@ -22,7 +22,7 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/avia_pattern_test.cpp drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp
-            drivers/livox_protocol_test.cpp
+            drivers/livox_protocol_test.cpp drivers/camera_frame_clock_test.cpp
             drivers/sim_devices_test.cpp drivers/sim_world_sensors_test.cpp
     LIBS livgm_drivers livgm_sim Eigen3::Eigen)
 
@@ -44,3 +44,10 @@ livgm_unit_tests(livgm_mapping_tests
             mapping/voxel_map_test.cpp
     LIBS livgm_mapping)
 target_include_directories(livgm_mapping_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# The camera driver against Aravis's fake GigE Vision camera on 127.0.0.1 (its own process per
+# test, on GVCP port 3956: one at a time).
+add_executable(livgm_aravis_camera_tests ../integration/aravis_camera_test.cpp)
+target_link_libraries(livgm_aravis_camera_tests PRIVATE livgm_drivers PkgConfig::ARAVIS GTest::gtest_main)
+gtest_discover_tests(livgm_aravis_camera_tests DISCOVERY_TIMEOUT 30
+    PROPERTIES RESOURCE_LOCK aravis_fake_camera LABELS realtime)

@@ -79,6 +79,37 @@ TEST(RigDescription, LivoxSettingsAreChecked) {
               std::string::npos);
 }
 
+TEST(RigDescription, AravisCameraSettingsAreReadAndChecked) {
+    const std::string base =
+        "rig: r\ncameras:\n  - name: c\n    driver: aravis\n    width: 1280\n    height: 1024\n"
+        "    intrinsics: [800, 800, 640, 512]\n";
+    const auto rig = parseRigDescription(
+        base + "    aravis: {device: '192.168.10.20', trigger: line0, gain: 6, binning: 2, "
+               "roi_offset: {x: 8, y: 4}, required: true, lost_after_s: 1.5}\n",
+        "rig.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    const auto& a = rig->cameras[0].aravis;
+    EXPECT_EQ(a.device, "192.168.10.20");
+    EXPECT_EQ(a.trigger, "line0");
+    EXPECT_EQ(a.gain, 6);
+    EXPECT_EQ(a.binning, 2u);
+    EXPECT_EQ(a.offsetX, 8u);
+    EXPECT_EQ(a.offsetY, 4u);
+    EXPECT_TRUE(a.required);
+    EXPECT_EQ(a.lostAfterS, 1.5);
+    // Without the block: the first camera found, free running, not required.
+    const auto plain = parseRigDescription(base, "rig.yaml");
+    ASSERT_TRUE(plain.isOk()) << plain.status().message();
+    EXPECT_EQ(plain->cameras[0].aravis.device, "");
+    EXPECT_EQ(plain->cameras[0].aravis.trigger, "free");
+    EXPECT_FALSE(plain->cameras[0].aravis.required);
+    EXPECT_NE(errorOf(base + "    aravis: {trigger: line1}\n").find("'line1' is not one of: free, software, line0"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    aravis: {exposure: 5}\n").find("aravis.exposure: unknown key"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "    encoding: 16UC1\n").find("not depth"), std::string::npos);
+}
+
 TEST(RigDescription, ATypoInAKeyNamesTheKeyTheLineAndTheLikelyFix) {
     std::string yaml = kMinimalRig;
     yaml.replace(yaml.find("rate_hz"), 7, "rate_hzz");

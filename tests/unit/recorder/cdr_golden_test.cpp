@@ -96,6 +96,34 @@ core::LidarStatus goldenStatus() {
 
 TEST(CdrGolden, LidarStatus) { EXPECT_EQ(encodeCdr(goldenStatus()), golden("lidar_status")); }
 
+core::CameraStatus goldenCameraStatus() {
+    core::CameraStatus s;
+    s.header = header("camera");
+    s.device = "Hikrobot MV-CA013-21UC 00K12345678";
+    s.connected = true;
+    s.triggerMode = "line0";
+    s.frames = 3000, s.completed = 3002, s.failures = 2, s.underruns = 1, s.timeouts = 1;
+    s.missingPacketFrames = 1, s.missingPackets = 17, s.resentPackets = 16, s.reconnects = 1;
+    s.lastFrameId = 2999, s.lastDeviceTimeNs = 123456789012, s.lastReceiveTimeNs = 1700000000123456789;
+    s.clockOffsetNs = -42, s.temperatureC = 41.5;
+    return s;
+}
+
+TEST(CdrGolden, CameraStatus) {
+    EXPECT_EQ(encodeCdr(goldenCameraStatus()), golden("camera_status"));
+    const auto bytes = encodeCdr(goldenCameraStatus());
+    const auto back = decodeCameraStatus(bytes);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->device, goldenCameraStatus().device);
+    EXPECT_EQ(back->triggerMode, "line0");
+    EXPECT_EQ(back->resentPackets, 16u);
+    EXPECT_EQ(back->clockOffsetNs, -42);
+    EXPECT_EQ(back->temperatureC, 41.5);
+    for (size_t n = 0; n < bytes.size(); n += 7) {
+        EXPECT_FALSE(decodeCameraStatus(std::span(bytes).first(n)).has_value()) << n;
+    }
+}
+
 TEST(CdrGolden, ScanInfo) {
     core::ScanInfo info;
     info.header = header("livox_frame");

@@ -109,6 +109,33 @@ struct LidarStatus {
     uint64_t reconnects = 0;
 };
 
+// Health of a camera as its driver sees it (drivers/camera), about once a second. The last
+// frame's raw times stay here so that a later match against trigger edges can be audited.
+struct CameraStatus {
+    Header header;
+    std::string device;        // vendor, model and serial as the camera reports them
+    bool connected = false;
+    std::string triggerMode;   // free | software | line0
+    uint64_t frames = 0;       // published as good
+    uint64_t completed = 0;    // buffers the stream completed (Aravis's count)
+    uint64_t failures = 0;     // buffers the stream failed
+    uint64_t underruns = 0;    // frames lost for want of a free buffer
+    uint64_t timeouts = 0;     // buffers by status: timed out, missing packets, aborted,
+    uint64_t missingPacketFrames = 0;  // wrong size; none of them is published
+    uint64_t aborted = 0;
+    uint64_t sizeMismatches = 0;
+    uint64_t malformed = 0;    // complete but unusable: short, another pixel format or size
+    uint64_t missingPackets = 0;  // GigE Vision packets never received, and resent on request
+    uint64_t resentPackets = 0;
+    uint64_t reconnects = 0;
+    uint32_t lastFrameId = 0;
+    int64_t lastDeviceTimeNs = 0;   // the camera's own timestamp of the last frame
+    int64_t lastReceiveTimeNs = 0;  // when the host had its first packet (rig time)
+    int64_t clockOffsetNs = 0;      // rig time minus device time, as the clock model has it
+    double temperatureC = 0;        // NaN where the camera reports none
+    std::string lastError;
+};
+
 // How one scan was assembled: published beside each scan with the same stamp.
 struct ScanInfo {
     Header header;
@@ -121,7 +148,7 @@ struct ScanInfo {
 using Payload = std::variant<std::shared_ptr<const PointCloud>, std::shared_ptr<const Imu>,
                              std::shared_ptr<const Image>, std::shared_ptr<const CompressedImage>,
                              std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>,
-                             std::shared_ptr<const ScanInfo>>;
+                             std::shared_ptr<const ScanInfo>, std::shared_ptr<const CameraStatus>>;
 
 struct Message {
     std::string topic;

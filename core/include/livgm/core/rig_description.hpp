@@ -72,6 +72,25 @@ struct ImuDescription {
     Duration timeOffset{0};  // as for LidarDescription
 };
 
+// A GenICam camera through Aravis (driver "aravis"): the MV-CA013 on USB3 Vision, its GigE
+// siblings, and Aravis's fake GigE Vision camera in the tests.
+struct AravisSettings {
+    // Which camera: a serial number, a user id, "vendor-model-serial" or an IP address (the
+    // form that needs no broadcast discovery); empty: the first found, and the log says which.
+    std::string device;
+    std::string trigger = "free";  // free (at rate_hz) | software (the driver fires it at
+                                   // rate_hz) | line0 (the rig's hardware trigger)
+    double gain = -1;              // dB (or raw units where the camera has only GainRaw); <0: as is
+    uint32_t offsetX = 0, offsetY = 0;  // the region of interest: width and height above
+    uint32_t binning = 1;
+    uint32_t packetSize = 0;  // GigE Vision; 0: negotiated with the camera
+    uint32_t buffers = 8;     // the stream's fixed pool
+    std::string whiteBalance;  // "" leaves it | off | once | continuous (where present)
+    bool required = false;     // absent at start: the recording refuses to start
+    double discoveryTimeoutS = 5;
+    double lostAfterS = 2;  // no frame and no answer this long: the camera is lost
+};
+
 struct CameraDescription {
     std::string name;
     std::string driver;
@@ -89,6 +108,7 @@ struct CameraDescription {
     double lineTimeUs = 0;           // rolling shutter: readout time of one row
     Extrinsic extrinsic;
     Duration timeOffset{0};  // as for LidarDescription
+    AravisSettings aravis;   // driver "aravis" only
 };
 
 // The analytic world of simulated rigs: a scene and the path the rig walks through it.

@@ -40,6 +40,8 @@ struct TopicSummary {
 struct DeviceHealth {
     std::string topic;
     std::string device;
+    bool camera = false;  // a CameraStatus topic; else a LidarStatus one
+    uint64_t failedFrames = 0;  // cameras: buffers the stream failed (lost packets, timeouts)
     uint64_t reconnects = 0;
     uint64_t lostPackets = 0;
     uint64_t malformedDatagrams = 0;
