@@ -24,6 +24,7 @@ add_executable(livgm
     livgm/log_summary_json.cpp
     livgm/rig_metadata.cpp
     livgm/sim_avia_command.cpp
+    livgm/sim_camera_command.cpp
     livgm/sim_export_command.cpp
     livgm/sim_world_command.cpp
 )

@@ -23,6 +23,7 @@ add_library(livgm_drivers STATIC
     sim/avia_scan_model.cpp
     sim/sim_avia.cpp
     sim/sim_camera.cpp
+    sim/sim_gige_camera.cpp
     sim/sim_imu.cpp
     sim/sim_lidar.cpp
 )

@@ -14,6 +14,7 @@ Command addRecordCommand(CLI::App& app);
 Command addLogInfoCommand(CLI::App& log);
 Command addLogRecoverCommand(CLI::App& app);
 Command addSimAviaCommand(CLI::App& app);
+Command addSimCameraCommand(CLI::App& app);
 Command addSimWorldCommand(CLI::App& app);
 Command addSimExportCommand(CLI::App& app);
 Command addEvalTrajCommand(CLI::App& app);

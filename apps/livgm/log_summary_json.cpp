@@ -62,7 +62,10 @@ std::string logSummaryJson(const recorder::LogSummary& s) {
             .field("device", d.device)
             .field("kind", d.camera ? "camera" : "lidar")
             .field("reconnects", d.reconnects)
-            .field("failed_frames", d.failedFrames);
+            .field("failed_frames", d.failedFrames)
+            .field("underruns", d.underruns)
+            .field("missing_frames", d.missingFrames)
+            .field("completed_frames", d.completedFrames);
         j.field("lost_packets", d.lostPackets).field("malformed_datagrams", d.malformedDatagrams);
         j.field("stranger_datagrams", d.strangerDatagrams)
             .field("time_sync_source", int{d.timeSyncSource});

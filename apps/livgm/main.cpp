@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
     sim->require_subcommand(1);
     auto* avia = sim->add_subcommand("avia", "Run a simulated Livox Avia (Livox SDK 1 over UDP)");
     commands[avia] = livgm::apps::addSimAviaCommand(*avia);
+    auto* camera = sim->add_subcommand(
+        "camera", "Run a simulated MV-CA013 camera (GigE Vision, the synthetic world's images)");
+    commands[camera] = livgm::apps::addSimCameraCommand(*camera);
     auto* world = sim->add_subcommand(
         "world", "Generate a session of a rig in the synthetic world, with ground truth");
     commands[world] = livgm::apps::addSimWorldCommand(*world);

@@ -138,6 +138,17 @@ AravisSettings readAravis(ConfigMap& map) {
     a.required = map.optionalBool("required", false);
     a.discoveryTimeoutS = map.optionalNumber("discovery_timeout_s", 0.1, 60, a.discoveryTimeoutS);
     a.lostAfterS = map.optionalNumber("lost_after_s", 0.1, 60, a.lostAfterS);
+    if (auto sim = map.optionalMap("simulator")) {
+        a.simulator.enabled = true;
+        a.simulator.ip = readIpv4(*sim, "ip", a.simulator.ip);
+        a.simulator.serial = sim->optionalString("serial", a.simulator.serial);
+        if (a.simulator.serial.empty() || a.simulator.serial.size() > 15) {
+            sim->fail("serial", "a GigE Vision serial number has 1 to 15 characters");
+        }
+        sim->finish();
+        if (a.device.empty()) a.device = a.simulator.ip;
+    }
+    a.deviceClock = map.optionalChoice("device_clock", {"free", "rig"}, a.simulator.enabled ? "rig" : "free");
     return a;
 }
 
@@ -217,7 +228,7 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
         for (const auto& i : rig.imus)
             if (i.driver == "sim") return true;
         for (const auto& c : rig.cameras)
-            if (c.driver == "sim") return true;
+            if (c.driver == "sim" || c.aravis.simulator.enabled) return true;
         return false;
     }();
     if (simulated && !rig.hasWorld) {

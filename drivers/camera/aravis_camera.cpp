@@ -152,7 +152,7 @@ void AravisCamera::close() {
         std::lock_guard lock(statusMutex_);
         earlierCompleted_ = status_.completed, earlierFailures_ = status_.failures;
         earlierUnderruns_ = status_.underruns, earlierMissing_ = status_.missingPackets;
-        earlierResent_ = status_.resentPackets;
+        earlierResent_ = status_.resentPackets, earlierMissingFrames_ = status_.missingFrames;
     }
     g_signal_handlers_disconnect_by_data(arv_camera_get_device(camera_), this);
     GError* error = nullptr;
@@ -283,8 +283,15 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     // The system timestamp is when the first packet arrived, on CLOCK_REALTIME: rig time.
     const auto receivedNs = static_cast<int64_t>(arv_buffer_get_system_timestamp(buffer));
     auto image = std::make_shared<core::Image>();
-    image->header.stamp = core::Stamp::fromNanoseconds(clock_.toRig(deviceNs, receivedNs));
-    image->header.receiveTime = core::Stamp::fromNanoseconds(receivedNs);
+    const int64_t mapped = clock_.toRig(deviceNs, receivedNs);
+    // A camera on the rig clock (PTP, or the simulator) needs no mapping; the offset is still
+    // followed, as the latency it is, for the status.
+    const bool rigClock = description_.aravis.deviceClock == "rig" && deviceNs != 0;
+    image->header.stamp = core::Stamp::fromNanoseconds(rigClock ? deviceNs : mapped);
+    // Received: when the whole frame is here and goes out (the first packet's time, Aravis's
+    // system timestamp, stays in the status): logTime - publishTime is then the latency from
+    // the stamp to publication.
+    image->header.receiveTime = core::rigNow();
     image->header.frameId = description_.frameId;
     image->width = applied_.width;
     image->height = applied_.height;
@@ -324,14 +331,18 @@ void AravisCamera::readStreamStatistics() {
     if (!stream_) return;
     guint64 completed = 0, failures = 0, underruns = 0;
     arv_stream_get_statistics(stream_, &completed, &failures, &underruns);
-    guint64 resent = 0, missing = 0;
-    if (ARV_IS_GV_STREAM(stream_)) arv_gv_stream_get_statistics(ARV_GV_STREAM(stream_), &resent, &missing);
+    guint64 resent = 0, missing = 0, missingFrames = 0;
+    if (ARV_IS_GV_STREAM(stream_)) {
+        arv_gv_stream_get_statistics(ARV_GV_STREAM(stream_), &resent, &missing);
+        missingFrames = arv_stream_get_info_uint64_by_name(stream_, "n_missing_frames");
+    }
     std::lock_guard lock(statusMutex_);
     status_.completed = earlierCompleted_ + completed;
     status_.failures = earlierFailures_ + failures;
     status_.underruns = earlierUnderruns_ + underruns;
     status_.missingPackets = earlierMissing_ + missing;
     status_.resentPackets = earlierResent_ + resent;
+    status_.missingFrames = earlierMissingFrames_ + missingFrames;
 }
 
 void AravisCamera::publishStatus(bool force) {

@@ -13,6 +13,7 @@ struct PixelFormat {
     std::string genicam;   // "BayerRG8"
     std::string encoding;  // "bayer_rggb8"
     uint32_t bytesPerPixel;
+    uint32_t pfnc;  // the GenICam Pixel Format Naming Convention code (Aravis's ArvPixelFormat)
 };
 
 // By the rig file's encoding (bayer_rggb8, mono8, rgb8, and the other Bayer orders).

@@ -116,8 +116,8 @@ void SimCamera::renderRows(core::Stamp stamp, core::Image& image, uint32_t first
     }
 }
 
-void SimCamera::produce(core::Stamp stamp) {
-    // The exposure is centred on the stamp; the pose at mid-exposure is rendered (no blur).
+std::shared_ptr<core::Image> SimCamera::render(core::Stamp stamp) const {
+    // The exposure is centred on the stamp (see renderRows for the blur it brings).
     const bool oneChannel =
         description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
     const uint32_t bytesPerPixel = description_.encoding == "16UC1" ? 2 : oneChannel ? 1 : 3;
@@ -138,6 +138,11 @@ void SimCamera::produce(core::Stamp stamp) {
     }
     renderRows(stamp, *image, 0, workers);
     for (auto& t : threads) t.join();
+    return image;
+}
+
+void SimCamera::produce(core::Stamp stamp) {
+    auto image = render(stamp);
     image->header.receiveTime = receiveTimeFor(stamp);
 
     auto info = std::make_shared<core::CameraInfo>(cameraInfo());

@@ -20,6 +20,9 @@ class SimCamera final : public PeriodicDevice {
     }
 
     core::CameraInfo cameraInfo() const;
+    // The frame of `stamp` (the pose at mid-exposure, blurred over the exposure as the rig file
+    // says), without publishing it: what the simulated GigE Vision camera serves.
+    std::shared_ptr<core::Image> render(core::Stamp stamp) const;
 
   private:
     void produce(core::Stamp stamp) override;

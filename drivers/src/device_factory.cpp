@@ -7,6 +7,7 @@
 #include "../livox/livox_lidar.hpp"
 #include "../sim/sim_avia.hpp"
 #include "../sim/sim_camera.hpp"
+#include "../sim/sim_gige_camera.hpp"
 #include "../sim/sim_imu.hpp"
 #include "../sim/sim_lidar.hpp"
 
@@ -96,11 +97,22 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
         devices.push_back(std::make_unique<sim::SimImu>(d, world));
     }
     for (const auto& d : rig.cameras) {
+        if (d.driver == "aravis" && d.aravis.simulator.enabled && mode == DeviceMode::Offline) {
+            // Offline generation renders the same frames without the protocol in between.
+            if (auto s = needWorld(d.name); !s.isOk()) return s;
+            devices.push_back(std::make_unique<sim::SimCamera>(d, world));
+            continue;
+        }
         if (d.driver == "aravis") {
             if (mode == DeviceMode::Offline) {
                 return core::Status(core::StatusCode::InvalidInput,
                                     rig.sourceFile + ": camera '" + d.name +
                                         "' is a real device; offline generation needs every device simulated");
+            }
+            if (d.aravis.simulator.enabled) {
+                // The simulated camera comes first, so it answers when its driver opens it.
+                if (auto s = needWorld(d.name); !s.isOk()) return s;
+                devices.push_back(std::make_unique<sim::SimGigeCamera>(d, world));
             }
             devices.push_back(std::make_unique<camera::AravisCamera>(d));
             continue;

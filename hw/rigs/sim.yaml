@@ -43,15 +43,24 @@ imus:
     extrinsic: {translation: [0.011, 0.0234, -0.044], rotation_rpy_deg: [0, 0, 0]}
 
 cameras:
+  # The camera on the real camera path: the Aravis driver over GigE Vision (GVCP/GVSP on
+  # loopback) to a simulated MV-CA013 that the recorder starts in-process, built on Aravis's
+  # fake camera and rendering the world at each frame's stamp. For the in-process camera
+  # without the protocol, set `driver: sim` and drop the `aravis:` block.
   - name: camera
-    driver: sim
-    topic_prefix: /camera      # publishes /camera/image_raw and /camera/camera_info
+    driver: aravis
+    topic_prefix: /camera      # publishes /camera/image_raw, /camera/camera_info, /camera/status
     frame_id: camera
     width: 640
     height: 512
     rate_hz: 10
-    encoding: bayer_rggb8
+    encoding: bayer_rggb8      # GenICam BayerRG8
     intrinsics: [400.0, 400.0, 320.0, 256.0]   # fx fy cx cy (pixels): ~77 x 65 deg
     distortion: [0, 0, 0, 0, 0]                # plumb_bob k1 k2 p1 p2 k3
     exposure_us: 5000
     extrinsic: {translation: [0.05, 0, -0.06], rotation_rpy_deg: [0, 0, 0]}
+    aravis:
+      trigger: free            # free | software (Line0 is not simulated yet)
+      # Aravis's fake camera serves only an address an interface holds: 127.0.0.1 here, so
+      # arv-fake-gv-camera-0.8 cannot run beside this rig.
+      simulator: {ip: 127.0.0.1, serial: SIMCA013}

@@ -8,6 +8,7 @@ uint64 frames
 uint64 completed
 uint64 failures
 uint64 underruns
+uint64 missing_frames
 uint64 timeouts
 uint64 missing_packet_frames
 uint64 aborted

@@ -77,7 +77,18 @@ void noteChanges(DeviceHealth& d, const core::CameraStatus* before, const core::
     }
     d.device = now.device;
     d.reconnects = now.reconnects;
+    if (before && now.underruns > before->underruns) {
+        d.events.push_back({t, std::to_string(now.underruns - before->underruns) +
+                                   " frames lost for want of a free buffer (the host fell behind)"});
+    }
     d.failedFrames = failed;
+    d.underruns = now.underruns;
+    if (before && now.missingFrames > before->missingFrames) {
+        d.events.push_back({t, std::to_string(now.missingFrames - before->missingFrames) +
+                                   " frames never arrived (frame ids skipped)"});
+    }
+    d.missingFrames = now.missingFrames;
+    d.completedFrames = now.completed;
     d.lostPackets = now.missingPackets;
     d.malformedDatagrams = now.malformed;
 }

@@ -145,7 +145,7 @@ std::vector<uint8_t> encodeCdr(const core::CameraStatus& s) {
     w.string(s.device);
     w.put<uint8_t>(s.connected);
     w.string(s.triggerMode);
-    for (uint64_t v : {s.frames, s.completed, s.failures, s.underruns, s.timeouts,
+    for (uint64_t v : {s.frames, s.completed, s.failures, s.underruns, s.missingFrames, s.timeouts,
                        s.missingPacketFrames, s.aborted, s.sizeMismatches, s.malformed,
                        s.missingPackets, s.resentPackets, s.reconnects}) {
         w.put<uint64_t>(v);
@@ -277,7 +277,7 @@ std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cd
     s.device = r.string();
     s.connected = r.get<uint8_t>();
     s.triggerMode = r.string();
-    for (uint64_t* v : {&s.frames, &s.completed, &s.failures, &s.underruns, &s.timeouts,
+    for (uint64_t* v : {&s.frames, &s.completed, &s.failures, &s.underruns, &s.missingFrames, &s.timeouts,
                         &s.missingPacketFrames, &s.aborted, &s.sizeMismatches, &s.malformed,
                         &s.missingPackets, &s.resentPackets, &s.reconnects}) {
         *v = r.get<uint64_t>();

@@ -2,41 +2,26 @@
 // the same messages: per topic the same count, and message by message the same log time,
 // publish time and payload bytes, in the same order. What a replay re-recorded must give.
 // Usage: node compare_logs.mjs ORIGINAL.mcap COPY.mcap [--topics /a,/b]
-import { open } from "node:fs/promises";
 import { createHash } from "node:crypto";
-import { requireTool } from "./npm_tools.mjs";
-
-const { McapStreamReader } = requireTool("@mcap/core");
-const { loadDecompressHandlers } = requireTool("@mcap/support");
+import { forEachRecord } from "./mcap_records.mjs";
 
 const [original, copy, ...rest] = process.argv.slice(2);
 const topicsArg = rest.indexOf("--topics");
 const only = topicsArg >= 0 ? new Set(rest[topicsArg + 1].split(",")) : null;
-const decompressHandlers = await loadDecompressHandlers();
 
 // topic -> [ "logTime publishTime sha1" ... ] in file order
 async function messagesOf(file) {
-  const stream = new McapStreamReader({ decompressHandlers, validateCrcs: true });
   const channels = new Map();
   const byTopic = new Map();
-  const handle = await open(file, "r");
-  const piece = Buffer.alloc(1 << 20);
-  for (;;) {
-    const { bytesRead } = await handle.read(piece, 0, piece.length, null);
-    if (bytesRead === 0) break;
-    stream.append(new Uint8Array(piece.subarray(0, bytesRead)));
-    for (let r; (r = stream.nextRecord()); ) {
-      if (r.type === "Channel") channels.set(r.id, r.topic);
-      if (r.type !== "Message") continue;
-      const topic = channels.get(r.channelId);
-      if (only && !only.has(topic)) continue;
-      const digest = createHash("sha1").update(r.data).digest("hex");
-      if (!byTopic.has(topic)) byTopic.set(topic, []);
-      byTopic.get(topic).push(`${r.logTime} ${r.publishTime} ${digest}`);
-    }
-  }
-  await handle.close();
-  if (!stream.done()) throw new Error(`${file}: the stream reader did not reach the end`);
+  await forEachRecord(file, (r) => {
+    if (r.type === "Channel") channels.set(r.id, r.topic);
+    if (r.type !== "Message") return;
+    const topic = channels.get(r.channelId);
+    if (only && !only.has(topic)) return;
+    const digest = createHash("sha1").update(r.data).digest("hex");
+    if (!byTopic.has(topic)) byTopic.set(topic, []);
+    byTopic.get(topic).push(`${r.logTime} ${r.publishTime} ${digest}`);
+  });
   return byTopic;
 }
 

@@ -52,7 +52,7 @@ const golden = {
   camera_status: [ownType("CameraStatus.msg"), {
     header: { ...header, frame_id: "camera" },
     device: "Hikrobot MV-CA013-21UC 00K12345678", connected: true, trigger_mode: "line0",
-    frames: 3000n, completed: 3002n, failures: 2n, underruns: 1n, timeouts: 1n,
+    frames: 3000n, completed: 3002n, failures: 2n, underruns: 1n, missing_frames: 4n, timeouts: 1n,
     missing_packet_frames: 1n, aborted: 0n, size_mismatches: 0n, malformed: 0n,
     missing_packets: 17n, resent_packets: 16n, reconnects: 1n,
     last_frame_id: 2999, last_device_time_ns: 123456789012n, last_receive_time_ns: 1700000000123456789n,

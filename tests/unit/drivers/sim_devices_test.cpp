@@ -181,10 +181,11 @@ TEST(DeviceFactory, BuildsEveryDeviceOfTheSimulatedRig) {
     ASSERT_TRUE(rig.isOk());
     const auto devices = createDevices(rig.value());
     ASSERT_TRUE(devices.isOk()) << devices.status().message();
-    // The simulated Avia comes before its livox driver, so it is up when the driver listens.
+    // The simulated Avia and camera come before their drivers, so they answer when the drivers
+    // open them.
     std::vector<std::string> names;
     for (const auto& d : devices.value()) names.push_back(d->name());
-    EXPECT_EQ(names, (std::vector<std::string>{"avia-sim", "avia", "imu", "camera"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"avia-sim", "avia", "imu", "camera-sim", "camera"}));
 }
 
 }  // namespace livgm::drivers::sim

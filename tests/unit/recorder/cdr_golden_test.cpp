@@ -102,7 +102,8 @@ core::CameraStatus goldenCameraStatus() {
     s.device = "Hikrobot MV-CA013-21UC 00K12345678";
     s.connected = true;
     s.triggerMode = "line0";
-    s.frames = 3000, s.completed = 3002, s.failures = 2, s.underruns = 1, s.timeouts = 1;
+    s.frames = 3000, s.completed = 3002, s.failures = 2, s.underruns = 1, s.missingFrames = 4;
+    s.timeouts = 1;
     s.missingPacketFrames = 1, s.missingPackets = 17, s.resentPackets = 16, s.reconnects = 1;
     s.lastFrameId = 2999, s.lastDeviceTimeNs = 123456789012, s.lastReceiveTimeNs = 1700000000123456789;
     s.clockOffsetNs = -42, s.temperatureC = 41.5;

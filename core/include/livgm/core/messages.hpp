@@ -120,6 +120,7 @@ struct CameraStatus {
     uint64_t completed = 0;    // buffers the stream completed (Aravis's count)
     uint64_t failures = 0;     // buffers the stream failed
     uint64_t underruns = 0;    // frames lost for want of a free buffer
+    uint64_t missingFrames = 0;  // frame ids that never arrived (GigE Vision)
     uint64_t timeouts = 0;     // buffers by status: timed out, missing packets, aborted,
     uint64_t missingPacketFrames = 0;  // wrong size; none of them is published
     uint64_t aborted = 0;

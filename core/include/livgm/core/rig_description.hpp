@@ -89,6 +89,18 @@ struct AravisSettings {
     bool required = false;     // absent at start: the recording refuses to start
     double discoveryTimeoutS = 5;
     double lostAfterS = 2;  // no frame and no answer this long: the camera is lost
+    // Whose time the camera's frame timestamps are: "free" (its own clock: moved onto rig
+    // time by the least-delayed offset, so late by the camera's smallest latency) or "rig" (a
+    // camera synced to the rig clock by PTP, or the simulator).
+    std::string deviceClock = "free";
+    // A simulated MV-CA013 (drivers/sim/sim_gige_camera) that the recorder serves over GigE
+    // Vision on `ip` with Aravis's fake-camera machinery, rendering the world; the driver
+    // then talks to it as to the real camera.
+    struct Simulator {
+        bool enabled = false;
+        std::string ip = "127.0.0.3";
+        std::string serial = "SIMCA013";
+    } simulator;
 };
 
 struct CameraDescription {

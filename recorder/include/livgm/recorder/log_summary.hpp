@@ -42,6 +42,9 @@ struct DeviceHealth {
     std::string device;
     bool camera = false;  // a CameraStatus topic; else a LidarStatus one
     uint64_t failedFrames = 0;  // cameras: buffers the stream failed (lost packets, timeouts)
+    uint64_t underruns = 0;     // cameras: frames lost for want of a free buffer
+    uint64_t missingFrames = 0;  // cameras: frame ids that never arrived
+    uint64_t completedFrames = 0;  // cameras: buffers the stream completed
     uint64_t reconnects = 0;
     uint64_t lostPackets = 0;
     uint64_t malformedDatagrams = 0;

@@ -1,0 +1,64 @@
+// The simulated MV-CA013 (drivers/sim/sim_gige_camera) through the real camera driver over
+// GigE Vision on loopback: what arrives is the synthetic world rendered for the frame's stamp,
+// byte for byte, and the stream keeps the rig rate.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "../../drivers/camera/aravis_camera.hpp"
+#include "../../drivers/sim/sim_gige_camera.hpp"
+#include "livgm/sim/world.hpp"
+
+namespace livgm::drivers {
+namespace {
+
+using namespace std::chrono_literals;
+
+core::CameraDescription simulatedCamera() {
+    core::CameraDescription d;
+    d.name = "camera";
+    d.driver = "aravis";
+    d.width = 320, d.height = 256;
+    d.rateHz = 10;
+    d.encoding = "bayer_rggb8";
+    d.intrinsics = {200, 200, 160, 128};
+    d.distortion = {0, 0, 0, 0, 0};
+    d.exposureUs = 5000;
+    d.aravis.simulator.enabled = true;
+    d.aravis.simulator.ip = "127.0.0.1";
+    d.aravis.device = "127.0.0.1";
+    d.aravis.deviceClock = "rig";
+    return d;
+}
+
+TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
+    auto world = sim::World::fromDescription(core::WorldDescription{}, core::rigNow());
+    ASSERT_TRUE(world.isOk()) << world.status().message();
+    const auto d = simulatedCamera();
+    core::Bus bus;
+    sim::SimGigeCamera simulator(d, world.value());
+    ASSERT_TRUE(simulator.configure(bus).isOk());
+    camera::AravisCamera driver(d);
+    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
+    auto queue = bus.subscribe("test", 1000);
+    ASSERT_TRUE(driver.start().isOk());
+    std::this_thread::sleep_for(2000ms);
+    ASSERT_TRUE(driver.stop().isOk());
+    std::vector<std::shared_ptr<const core::Image>> images;
+    while (auto m = queue->pop(0ms)) {
+        if (m->topic == "/camera/image_raw") images.push_back(std::get<std::shared_ptr<const core::Image>>(m->payload));
+    }
+    ASSERT_GE(images.size(), 17u);  // 20 at 10 Hz
+    EXPECT_LE(images.size(), 21u);
+    // The same renderer at the same stamp: the frame crossed GVCP/GVSP unchanged.
+    sim::SimCamera reference(d, world.value());
+    for (size_t i = 0; i < images.size(); i += 5) {
+        const auto expected = reference.render(images[i]->header.stamp);
+        EXPECT_EQ(images[i]->encoding, "bayer_rggb8");
+        EXPECT_TRUE(images[i]->data == expected->data) << "frame " << i;
+    }
+    EXPECT_EQ(simulator.counters().at("unrenderable"), 0u);
+}
+
+}  // namespace
+}  // namespace livgm::drivers
