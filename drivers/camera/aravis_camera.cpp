@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "livgm/drivers/camera_info.hpp"
+#include "usb_link.hpp"
 
 namespace livgm::drivers::camera {
 namespace {
@@ -80,6 +81,7 @@ core::Status AravisCamera::open() {
     ArvCamera* camera = arv_camera_new(wanted.empty() ? nullptr : wanted.c_str(), &error);
     if (!camera) {
         const std::string why = takeError(error);
+        resetIfStuckOnUsb();
         return core::Status(
             core::StatusCode::Unavailable,
             fmt::format("camera '{}': no camera {} answered ({}); check its cable and power, and "
@@ -94,6 +96,7 @@ core::Status AravisCamera::open() {
         g_object_unref(camera);
         return applied.status();
     }
+    if (arv_camera_is_uv_device(camera)) checkUsbLink(camera, *applied);
     ArvStream* stream = arv_camera_create_stream(camera, nullptr, nullptr, &error);
     if (!stream) {
         g_object_unref(camera);
@@ -138,6 +141,34 @@ core::Status AravisCamera::open() {
     }
     everConnected_ = true;
     return core::Status::ok();
+}
+
+void AravisCamera::checkUsbLink(ArvCamera* camera, const AppliedSettings& applied) {
+    GError* error = nullptr;
+    const char* serial = arv_camera_get_device_serial_number(camera, &error);
+    takeError(error);
+    const auto speed = serial ? usbSpeedOf(kHikrobotVendorId, serial) : std::nullopt;
+    if (!speed) return;  // not a Hikrobot, or its udev permissions do not let us read it
+    const LinkBudget budget = linkBudget(*speed, applied.width, applied.height,
+                                         applied.format.bytesPerPixel, description_.rateHz);
+    spdlog::info("{}: USB link: {} (about {:.0f} MB/s; the stream needs {:.1f} MB/s)", name(),
+                 budget.link, budget.usableMBps, budget.neededMBps);
+    if (!budget.enough) {
+        spdlog::warn("{}: {}", name(), budget.advice);
+        std::lock_guard lock(statusMutex_);
+        status_.lastError = budget.advice;
+    }
+}
+
+void AravisCamera::resetIfStuckOnUsb() {
+    // A USB3 Vision camera that enumerates (libusb reads its serial) but that Aravis cannot
+    // open is stuck: a reset re-enumerates it as a replug would, at most once a minute.
+    const std::string& serial = description_.aravis.device;
+    if (serial.empty() || !usbSpeedOf(kHikrobotVendorId, serial)) return;
+    if (!resetLimiter_.mayReset(Clock::now())) return;
+    const auto reset = resetUsbDevice(kHikrobotVendorId, serial);
+    spdlog::warn("{}: camera {} is on the USB bus but does not answer: {}", name(), serial,
+                 reset.isOk() ? "reset it (libusb_reset_device)" : reset.message());
 }
 
 void AravisCamera::onControlLost(ArvDevice*, gpointer self) {

@@ -17,6 +17,7 @@
 
 #include "frame_clock.hpp"
 #include "genicam_settings.hpp"
+#include "usb_link.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device.hpp"
 
@@ -51,6 +52,9 @@ class AravisCamera final : public Device {
     void publishStatus(bool force);
     void readStreamStatistics();
     static void onControlLost(ArvDevice* device, gpointer self);
+    // USB3 Vision: warns when the link cannot carry the stream (usb_link.hpp).
+    void checkUsbLink(ArvCamera* camera, const AppliedSettings& applied);
+    void resetIfStuckOnUsb();
 
     const core::CameraDescription description_;
     core::Bus* bus_ = nullptr;
@@ -70,6 +74,7 @@ class AravisCamera final : public Device {
     Clock::time_point nextTrigger_{};
     Clock::time_point lastStatus_{};
     bool everConnected_ = false;
+    ResetLimiter resetLimiter_;
     // Counters of earlier connections: Aravis's own restart with each stream.
     uint64_t earlierCompleted_ = 0, earlierFailures_ = 0, earlierUnderruns_ = 0;
     uint64_t earlierMissing_ = 0, earlierResent_ = 0, earlierMissingFrames_ = 0;

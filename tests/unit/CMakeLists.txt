@@ -22,9 +22,9 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/avia_pattern_test.cpp drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp
-            drivers/livox_protocol_test.cpp drivers/camera_frame_clock_test.cpp
+            drivers/livox_protocol_test.cpp drivers/camera_frame_clock_test.cpp drivers/camera_usb_link_test.cpp
             drivers/sim_devices_test.cpp drivers/sim_world_sensors_test.cpp
-    LIBS livgm_drivers livgm_sim Eigen3::Eigen)
+    LIBS livgm_drivers livgm_sim Eigen3::Eigen PkgConfig::LIBUSB)
 
 livgm_unit_tests(livgm_sim_tests
     SOURCES sim/scene_test.cpp sim/trajectory_test.cpp
