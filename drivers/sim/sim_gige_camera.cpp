@@ -3,12 +3,50 @@
 
 #include <spdlog/spdlog.h>
 
+#include <time.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstring>
+#include <regex>
 
 #include "../camera/pixel_format.hpp"
 #include "livgm/drivers/simulated_camera.hpp"
 
 namespace livgm::drivers::sim {
+namespace {
+
+// The fake camera's registers of the FrameStart trigger (TriggerSelector index 0) in its
+// GenICam file, and the value its GV loop treats as the software trigger.
+constexpr guint32 kTriggerModeRegister = 0x300;
+constexpr guint32 kTriggerSourceRegister = 0x304;
+constexpr guint32 kTriggerSoftwareRegister = 0x30c;
+constexpr guint32 kFakeSoftwareSource = 1;
+constexpr int64_t kTriggerLeadNs = 2'000'000;
+
+// The fake's own GenICam file with TriggerSource's Line0 moved onto the software trigger's
+// value (and Software off it), written to a temporary file; empty when the text is not the
+// file this was written against.
+std::string genicamWithLine0Bridged(const std::string& serial) {
+    ArvFakeCamera* stock = arv_fake_camera_new(serial.c_str());
+    size_t size = 0;
+    const char* xml = arv_fake_camera_get_genicam_xml(stock, &size);
+    std::string text(xml ? xml : "", xml ? size : 0);
+    g_object_unref(stock);
+    const std::regex line0(R"((<EnumEntry Name="Line0"[^>]*>\s*<Value>)0(</Value>))");
+    const std::regex software(R"((<EnumEntry Name="Software"[^>]*>\s*<Value>)1(</Value>))");
+    if (!std::regex_search(text, line0) || !std::regex_search(text, software)) return {};
+    text = std::regex_replace(text, line0, "$011$2");
+    text = std::regex_replace(text, software, "$012$2");
+    char path[] = "/tmp/livgm-sim-camera-XXXXXX.xml";
+    const int fd = mkstemps(path, 4);
+    if (fd < 0) return {};
+    const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    close(fd);
+    return written ? path : std::string();
+}
+
+}  // namespace
 
 SimGigeCamera::SimGigeCamera(const core::CameraDescription& description,
                              std::shared_ptr<const World> world)
@@ -17,12 +55,24 @@ SimGigeCamera::SimGigeCamera(const core::CameraDescription& description,
       renderer_(description, std::move(world)) {}
 
 SimGigeCamera::~SimGigeCamera() {
+    (void)stop();
     if (camera_) g_object_unref(camera_);
+    if (!genicamFile_.empty()) std::remove(genicamFile_.c_str());
 }
 
 core::Status SimGigeCamera::configure(core::Bus&) {
     const auto& sim = description_.aravis.simulator;
-    camera_ = arv_gv_fake_camera_new_full(sim.ip.c_str(), sim.serial.c_str(), nullptr);
+    if (description_.aravis.trigger == "line0") {
+        genicamFile_ = genicamWithLine0Bridged(sim.serial);
+        if (genicamFile_.empty()) {
+            state_ = DeviceState::Error;
+            return core::Status(core::StatusCode::Internal,
+                                name_ + ": this Aravis's fake-camera GenICam file is not the one "
+                                        "the Line0 bridge knows (TriggerSource Line0 = 0, Software = 1)");
+        }
+    }
+    camera_ = arv_gv_fake_camera_new_full(sim.ip.c_str(), sim.serial.c_str(),
+                                          genicamFile_.empty() ? nullptr : genicamFile_.c_str());
     if (!camera_ || !arv_gv_fake_camera_is_running(camera_)) {
         if (camera_) g_object_unref(camera_), camera_ = nullptr;
         state_ = DeviceState::Error;
@@ -41,13 +91,50 @@ core::Status SimGigeCamera::configure(core::Bus&) {
 }
 
 core::Status SimGigeCamera::start() {
+    if (!genicamFile_.empty() && !triggerLine_.joinable()) {
+        stopTriggers_ = false;
+        triggerLine_ = std::thread([this] { runTriggerLine(); });
+    }
     state_ = DeviceState::Running;
     return core::Status::ok();
 }
 
 core::Status SimGigeCamera::stop() {
+    stopTriggers_ = true;
+    if (triggerLine_.joinable()) triggerLine_.join();
     if (state_ == DeviceState::Running) state_ = DeviceState::Configured;
     return core::Status::ok();
+}
+
+void SimGigeCamera::runTriggerLine() {
+    ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(camera_);
+    const auto periodNs = static_cast<int64_t>(std::llround(1e9 / description_.rateHz));
+    while (!stopTriggers_) {
+        // The next edge on the rig clock's grid of the period (CLOCK_REALTIME is rig time).
+        // The fake's loop wakes on that same grid to look for a software trigger, so the
+        // trigger is set a little before the edge: set at the edge itself, it races the loop
+        // and loses whole periods.
+        const int64_t now = core::rigNow().nanoseconds();
+        const int64_t edge = ((now + kTriggerLeadNs) / periodNs + 1) * periodNs;
+        const int64_t set = edge - kTriggerLeadNs;
+        const timespec at{static_cast<time_t>(set / 1'000'000'000), static_cast<long>(set % 1'000'000'000)};
+        // In slices, so that stop() is not kept waiting by a slow rate.
+        if (set - now > 100'000'000) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            continue;
+        }
+        clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &at, nullptr);
+        guint32 mode = 0, source = 0;
+        arv_fake_camera_read_register(fake, kTriggerModeRegister, &mode);
+        arv_fake_camera_read_register(fake, kTriggerSourceRegister, &source);
+        // Only a camera the driver put on Line0 (renumbered onto the fake's software trigger)
+        // and that is acquiring sees the line: an edge before the acquisition starts is lost,
+        // as on a real camera, not kept for later.
+        if (mode == 1 && source == kFakeSoftwareSource && arv_fake_camera_get_acquisition_status(fake) == 1) {
+            arv_fake_camera_write_register(fake, kTriggerSoftwareRegister, 1);
+            ++edges_;
+        }
+    }
 }
 
 // On the fake's own thread, once the buffer has its size, format and timestamp.
@@ -82,7 +169,8 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
 }
 
 std::map<std::string, uint64_t> SimGigeCamera::counters() const {
-    return {{"frames", frames_.load()}, {"unrenderable", unrenderable_.load()}};
+    return {{"frames", frames_.load()}, {"unrenderable", unrenderable_.load()},
+            {"trigger_edges", edges_.load()}};
 }
 
 }  // namespace livgm::drivers::sim

@@ -6,14 +6,19 @@
 // exposure blur), so the real driver (drivers/camera) runs unchanged over a real protocol.
 // The frame timestamps are rig time (the fake stamps frames with CLOCK_REALTIME), which the rig
 // file says with aravis.device_clock: rig.
-// Not yet: Line0. Aravis's GigE fake sends nothing in Line0 mode; free running and the
-// software trigger work.
+// Line0, the rig's hardware trigger: Aravis's GigE fake sends nothing in Line0 mode, so for a
+// rig file that triggers on Line0 the simulator serves the fake's GenICam file with the
+// TriggerSource entries renumbered (Line0 takes the value the fake treats as its software
+// trigger) and fires that trigger itself on a simulated trigger line: rising edges at the
+// rig's rate, phase-locked to rig time (at 10 Hz at .000, .100, ... of each second), until the
+// sync service's GPIO drives it. The driver sees the features it sees on the real camera.
 #pragma once
 
 #include <arv.h>
 
 #include <atomic>
 #include <memory>
+#include <thread>
 
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device.hpp"
@@ -34,7 +39,11 @@ class SimGigeCamera final : public Device {
     DeviceState state() const override { return state_.load(); }
     std::map<std::string, uint64_t> counters() const override;
 
+    // Rising edges of the simulated trigger line so far.
+    uint64_t triggerEdges() const { return edges_.load(); }
+
   private:
+    void runTriggerLine();
     static void fill(ArvBuffer* buffer, void* self, guint32 exposureUs, guint32 gain,
                      ArvPixelFormat format);
 
@@ -45,6 +54,10 @@ class SimGigeCamera final : public Device {
     std::atomic<DeviceState> state_{DeviceState::Unconfigured};
     std::atomic<uint64_t> frames_{0};
     std::atomic<uint64_t> unrenderable_{0};  // a size or format the world is not drawn in
+    std::string genicamFile_;                  // the renumbered GenICam file (Line0 rigs)
+    std::thread triggerLine_;
+    std::atomic<bool> stopTriggers_{false};
+    std::atomic<uint64_t> edges_{0};
 };
 
 }  // namespace livgm::drivers::sim

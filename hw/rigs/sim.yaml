@@ -60,7 +60,10 @@ cameras:
     exposure_us: 5000
     extrinsic: {translation: [0.05, 0, -0.06], rotation_rpy_deg: [0, 0, 0]}
     aravis:
-      trigger: free            # free | software (Line0 is not simulated yet)
+      # line0: the rig's hardware trigger. The simulated trigger line fires on the rig clock's
+      # 100 ms grid (.000, .100, ...), so frames line up with the LiDAR's scans; free | software
+      # also work.
+      trigger: line0
       # Aravis's fake camera serves only an address an interface holds: 127.0.0.1 here, so
       # arv-fake-gv-camera-0.8 cannot run beside this rig.
       simulator: {ip: 127.0.0.1, serial: SIMCA013}

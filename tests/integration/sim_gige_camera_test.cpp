@@ -60,5 +60,44 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
     EXPECT_EQ(simulator.counters().at("unrenderable"), 0u);
 }
 
+// Line0, the rig's hardware trigger: the simulated trigger line's edges fall on the rig clock's
+// 100 ms grid, and each exposes one frame, stamped just after its edge (1-300 us seen).
+TEST(SimGigeCamera, OnLine0EachEdgeOfTheTriggerLineExposesOneFrameOnTheRigClocksGrid) {
+    auto world = sim::World::fromDescription(core::WorldDescription{}, core::rigNow());
+    ASSERT_TRUE(world.isOk()) << world.status().message();
+    auto d = simulatedCamera();
+    d.aravis.trigger = "line0";
+    core::Bus bus;
+    sim::SimGigeCamera simulator(d, world.value());
+    ASSERT_TRUE(simulator.configure(bus).isOk());
+    ASSERT_TRUE(simulator.start().isOk());
+    camera::AravisCamera driver(d);
+    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
+    auto queue = bus.subscribe("test", 1000);
+    ASSERT_TRUE(driver.start().isOk());
+    std::this_thread::sleep_for(2000ms);
+    ASSERT_TRUE(driver.stop().isOk());
+    ASSERT_TRUE(simulator.stop().isOk());
+    std::vector<int64_t> phasesUs, edges;
+    while (auto m = queue->pop(0ms)) {
+        if (m->topic != "/camera/image_raw") continue;
+        const auto& image = *std::get<std::shared_ptr<const core::Image>>(m->payload);
+        phasesUs.push_back(image.header.stamp.nanoseconds() % 100'000'000 / 1000);
+        edges.push_back(image.header.stamp.nanoseconds() / 100'000'000);
+    }
+    std::printf("Line0: %zu frames for %llu edges; stamps after their edge:", phasesUs.size(),
+                static_cast<unsigned long long>(simulator.triggerEdges()));
+    for (const auto p : phasesUs) std::printf(" %lld", static_cast<long long>(p));
+    std::printf(" us\n");
+    ASSERT_GE(phasesUs.size(), 15u);
+    EXPECT_LE(phasesUs.size(), simulator.triggerEdges());
+    // Aravis's fake sends one frame of its own as the acquisition starts (40-90 ms off the
+    // grid, seen every time); from the second on, every edge gives its frame, on the grid.
+    EXPECT_EQ(static_cast<int64_t>(phasesUs.size()) - 1, edges.back() - edges[1] + 1);
+    for (size_t i = 1; i < phasesUs.size(); ++i) {
+        EXPECT_LT(phasesUs[i], 1'000) << "frame " << i << " stamped " << phasesUs[i] << " us after its edge";
+    }
+}
+
 }  // namespace
 }  // namespace livgm::drivers
