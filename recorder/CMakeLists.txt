@@ -22,6 +22,7 @@ add_library(livgm_recorder STATIC
 file(READ msg/LidarStatus.msg LIVGM_LIDAR_STATUS_MSG)
 file(READ msg/ScanInfo.msg LIVGM_SCAN_INFO_MSG)
 file(READ msg/CameraStatus.msg LIVGM_CAMERA_STATUS_MSG)
+file(READ msg/FrameInfo.msg LIVGM_FRAME_INFO_MSG)
 configure_file(src/livgm_msgs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp @ONLY)
 target_sources(livgm_recorder PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp)
 target_include_directories(livgm_recorder PUBLIC include PRIVATE src)

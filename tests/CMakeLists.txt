@@ -75,7 +75,7 @@ add_test(NAME record_gige_camera
 set_tests_properties(record_gige_camera PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 120)
 add_test(NAME sim_camera_with_aravis_client
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_camera_cli.sh $<TARGET_FILE:livgm>
-            ${CMAKE_CURRENT_BINARY_DIR}/work/sim_camera_cli)
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_camera_cli)
 set_tests_properties(sim_camera_with_aravis_client PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 60)
 add_test(NAME record_faults
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_faults.sh $<TARGET_FILE:livgm>

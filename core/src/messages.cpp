@@ -15,6 +15,7 @@ size_t dataBytes(const CameraInfo& p) { return p.d.size() * sizeof(double); }
 size_t dataBytes(const Imu&) { return 0; }
 size_t dataBytes(const LidarStatus& p) { return p.device.size(); }
 size_t dataBytes(const ScanInfo&) { return 0; }
+size_t dataBytes(const FrameInfo&) { return 0; }
 size_t dataBytes(const CameraStatus& p) {
     return p.device.size() + p.triggerMode.size() + p.lastError.size();
 }

@@ -332,6 +332,12 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     image->data.assign(bytes, bytes + size);
     auto info = std::make_shared<core::CameraInfo>(cameraInfoOf(description_));
     info->header = image->header;
+    auto raw = std::make_shared<core::FrameInfo>();
+    raw->header = image->header;
+    raw->frameId = static_cast<uint32_t>(arv_buffer_get_frame_id(buffer));
+    raw->deviceTimeNs = deviceNs;
+    raw->firstPacketTimeNs = receivedNs;
+    raw->clockOffsetNs = image->header.stamp.nanoseconds() - deviceNs;
     {
         std::lock_guard lock(statusMutex_);
         ++status_.frames;
@@ -342,6 +348,7 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     }
     bus_->publish({description_.topicPrefix + "/image_raw", std::move(image)});
     bus_->publish({description_.topicPrefix + "/camera_info", std::move(info)});
+    bus_->publish({description_.topicPrefix + "/frame_info", std::move(raw)});
 }
 
 void AravisCamera::lose(const std::string& why) {

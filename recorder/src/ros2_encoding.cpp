@@ -159,6 +159,16 @@ std::vector<uint8_t> encodeCdr(const core::CameraStatus& s) {
     return w.take();
 }
 
+std::vector<uint8_t> encodeCdr(const core::FrameInfo& info) {
+    CdrWriter w(64);
+    putHeader(w, info.header);
+    w.put<uint32_t>(info.frameId);
+    w.put<int64_t>(info.deviceTimeNs);
+    w.put<int64_t>(info.firstPacketTimeNs);
+    w.put<int64_t>(info.clockOffsetNs);
+    return w.take();
+}
+
 std::vector<uint8_t> encodeCdr(const core::ScanInfo& info) {
     CdrWriter w(64);
     putHeader(w, info.header);
@@ -323,6 +333,18 @@ std::optional<core::CameraInfo> decodeCameraInfo(std::span<const uint8_t> cdr) {
     return info;
 }
 
+std::optional<core::FrameInfo> decodeFrameInfo(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::FrameInfo info;
+    info.header = readHeader(r);
+    info.frameId = r.get<uint32_t>();
+    info.deviceTimeNs = r.get<int64_t>();
+    info.firstPacketTimeNs = r.get<int64_t>();
+    info.clockOffsetNs = r.get<int64_t>();
+    if (!r.ok()) return std::nullopt;
+    return info;
+}
+
 std::optional<core::ScanInfo> decodeScanInfo(std::span<const uint8_t> cdr) {
     CdrReader r(cdr);
     core::ScanInfo info;
@@ -354,6 +376,7 @@ std::optional<core::Payload> decodePayload(const std::string& schema,
     if (schema == schemas::lidarStatus().name) return shared(decodeLidarStatus(cdr), received);
     if (schema == schemas::scanInfo().name) return shared(decodeScanInfo(cdr), received);
     if (schema == schemas::cameraStatus().name) return shared(decodeCameraStatus(cdr), received);
+    if (schema == schemas::frameInfo().name) return shared(decodeFrameInfo(cdr), received);
     return std::nullopt;
 }
 
@@ -372,6 +395,7 @@ const Ros2Schema& schemaOf(const core::CameraInfo&) { return schemas::cameraInfo
 const Ros2Schema& schemaOf(const core::LidarStatus&) { return schemas::lidarStatus(); }
 const Ros2Schema& schemaOf(const core::ScanInfo&) { return schemas::scanInfo(); }
 const Ros2Schema& schemaOf(const core::CameraStatus&) { return schemas::cameraStatus(); }
+const Ros2Schema& schemaOf(const core::FrameInfo&) { return schemas::frameInfo(); }
 
 }  // namespace
 

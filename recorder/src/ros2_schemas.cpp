@@ -101,6 +101,11 @@ const Ros2Schema& cameraStatus() {
     return s;
 }
 
+const Ros2Schema& frameInfo() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/FrameInfo", frameInfoMsg(), kHeaderDeps);
+    return s;
+}
+
 const Ros2Schema& scanInfo() {
     static const Ros2Schema s = compose("livgm_msgs/msg/ScanInfo", scanInfoMsg(), kHeaderDeps);
     return s;

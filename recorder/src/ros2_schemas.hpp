@@ -14,10 +14,12 @@ const Ros2Schema& cameraInfo();
 const Ros2Schema& lidarStatus();
 const Ros2Schema& scanInfo();
 const Ros2Schema& cameraStatus();
+const Ros2Schema& frameInfo();
 
 // The text of recorder/msg/LidarStatus.msg, generated at build time.
 const char* lidarStatusMsg();
 const char* scanInfoMsg();
 const char* cameraStatusMsg();
+const char* frameInfoMsg();
 
 }  // namespace livgm::recorder::schemas

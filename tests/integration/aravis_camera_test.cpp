@@ -76,6 +76,7 @@ core::CameraDescription fakeCamera(const std::string& trigger, double rateHz) {
 struct Seen {
     std::vector<std::shared_ptr<const core::Image>> images;
     size_t cameraInfo = 0;
+    std::vector<std::shared_ptr<const core::FrameInfo>> frameInfo;
     std::vector<std::shared_ptr<const core::CameraStatus>> status;
 };
 
@@ -83,6 +84,7 @@ void drain(core::MessageQueue& queue, Seen& seen) {
     while (auto m = queue.pop(0ms)) {
         if (m->topic == "/camera/image_raw") seen.images.push_back(std::get<std::shared_ptr<const core::Image>>(m->payload));
         if (m->topic == "/camera/camera_info") ++seen.cameraInfo;
+        if (m->topic == "/camera/frame_info") seen.frameInfo.push_back(std::get<std::shared_ptr<const core::FrameInfo>>(m->payload));
         if (m->topic == "/camera/status") seen.status.push_back(std::get<std::shared_ptr<const core::CameraStatus>>(m->payload));
     }
 }
@@ -105,6 +107,8 @@ Seen runFor(AravisCamera& camera, core::Bus& bus, std::chrono::milliseconds dura
 void expectGoodFrames(const Seen& seen, size_t atLeast) {
     ASSERT_GE(seen.images.size(), atLeast);
     EXPECT_EQ(seen.cameraInfo, seen.images.size());
+    // Each frame's raw times beside it, for auditing the stamp.
+    ASSERT_EQ(seen.frameInfo.size(), seen.images.size());
     for (size_t i = 0; i < seen.images.size(); ++i) {
         const auto& image = *seen.images[i];
         EXPECT_EQ(image.encoding, "bayer_rggb8");
@@ -116,6 +120,10 @@ void expectGoodFrames(const Seen& seen, size_t atLeast) {
         }
         // The stamp is the camera's time moved onto rig time: never after the host had it.
         EXPECT_LE(image.header.stamp, image.header.receiveTime);
+        const auto& raw = *seen.frameInfo[i];
+        EXPECT_EQ(raw.header.stamp, image.header.stamp);
+        EXPECT_EQ(raw.deviceTimeNs + raw.clockOffsetNs, image.header.stamp.nanoseconds());
+        EXPECT_LE(raw.firstPacketTimeNs, image.header.receiveTime.nanoseconds());
     }
 }
 

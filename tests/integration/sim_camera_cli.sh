@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The simulated MV-CA013 checked by a GigE Vision client nobody here wrote (issue 13, point 7):
-# `livgm sim camera` serves 1280x1024 BayerRG8 at 10 Hz; Aravis's arv-camera-test-0.8 streams it.
-# Usage: sim_camera_cli.sh LIVGM WORKDIR
+# `livgm sim camera` serves the camera of hw/rigs/sim.yaml (640x512 BayerRG8: rendering the
+# 1280x1024 default keeps 10 Hz only with both cores to itself, which ctest -j2 does not leave
+# it); Aravis's arv-camera-test-0.8 streams it at 10 Hz.
+# Usage: sim_camera_cli.sh LIVGM SOURCE_DIR WORKDIR
 set -uo pipefail
-livgm=$1 work=$2
+livgm=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 source "$(dirname "$0")/check_lib.sh"
-"$livgm" sim camera --duration 7s --serial CLITEST >"$work/sim.out" 2>"$work/sim.err" &
+"$livgm" sim camera --rig "$src/hw/rigs/sim.yaml" --duration 7s --serial CLITEST >"$work/sim.out" 2>"$work/sim.err" &
 sim=$!
 sleep 2
-arv-camera-test-0.8 -n 127.0.0.1 -w 1280 -h 1024 -f 10 --features "PixelFormat=BayerRG8" \
+arv-camera-test-0.8 -n 127.0.0.1 -w 640 -h 512 -f 10 --features "PixelFormat=BayerRG8" \
     --duration=3 >"$work/client.out" 2>&1
 check "arv-camera-test-0.8 exits 0" test $? -eq 0
 wait $sim

@@ -58,6 +58,11 @@ const golden = {
     last_frame_id: 2999, last_device_time_ns: 123456789012n, last_receive_time_ns: 1700000000123456789n,
     clock_offset_ns: -42n, temperature_c: 41.5, last_error: "",
   }],
+  frame_info: [ownType("FrameInfo.msg"), {
+    header: { ...header, frame_id: "camera" },
+    frame_id: 65001, device_time_ns: 123456789012n, first_packet_time_ns: 1700000000131456789n,
+    clock_offset_ns: 1699999876543210987n,
+  }],
   imu: ["sensor_msgs/Imu", {
     header: { ...header, frame_id: "livox_imu" },
     orientation: { x: 0, y: 0, z: 0, w: 1 },

@@ -125,6 +125,20 @@ TEST(CdrGolden, CameraStatus) {
     }
 }
 
+TEST(CdrGolden, FrameInfo) {
+    core::FrameInfo info;
+    info.header = header("camera");
+    info.frameId = 65001, info.deviceTimeNs = 123456789012, info.firstPacketTimeNs = 1700000000131456789;
+    info.clockOffsetNs = 1699999876543210987;
+    const auto bytes = encodeCdr(info);
+    EXPECT_EQ(bytes, golden("frame_info"));
+    const auto back = decodeFrameInfo(bytes);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->frameId, 65001u);
+    EXPECT_EQ(back->clockOffsetNs, 1699999876543210987);
+    EXPECT_FALSE(decodeFrameInfo(std::span(bytes).first(bytes.size() - 1)).has_value());
+}
+
 TEST(CdrGolden, ScanInfo) {
     core::ScanInfo info;
     info.header = header("livox_frame");

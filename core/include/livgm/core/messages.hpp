@@ -137,6 +137,15 @@ struct CameraStatus {
     std::string lastError;
 };
 
+// The raw times of one camera frame, beside each image with its stamp (drivers/camera).
+struct FrameInfo {
+    Header header;
+    uint32_t frameId = 0;         // the camera's (GigE Vision: 16 bits, 0 never used)
+    int64_t deviceTimeNs = 0;     // the camera's own timestamp
+    int64_t firstPacketTimeNs = 0;  // when the host had its first packet (rig time)
+    int64_t clockOffsetNs = 0;    // what the clock model added to the device time
+};
+
 // How one scan was assembled: published beside each scan with the same stamp.
 struct ScanInfo {
     Header header;
@@ -149,7 +158,8 @@ struct ScanInfo {
 using Payload = std::variant<std::shared_ptr<const PointCloud>, std::shared_ptr<const Imu>,
                              std::shared_ptr<const Image>, std::shared_ptr<const CompressedImage>,
                              std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>,
-                             std::shared_ptr<const ScanInfo>, std::shared_ptr<const CameraStatus>>;
+                             std::shared_ptr<const ScanInfo>, std::shared_ptr<const CameraStatus>,
+                             std::shared_ptr<const FrameInfo>>;
 
 struct Message {
     std::string topic;
