@@ -8,6 +8,7 @@ add_library(livgm_drivers STATIC
     camera/aravis_camera.cpp
     camera/frame_clock.cpp
     camera/genicam_settings.cpp
+    camera/jpeg_preview.cpp
     camera/pixel_format.cpp
     camera/usb_link.cpp
     livox/command_channel.cpp
@@ -29,4 +30,4 @@ add_library(livgm_drivers STATIC
     sim/sim_lidar.cpp
 )
 target_include_directories(livgm_drivers PUBLIC include)
-target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE livgm_sim Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog PkgConfig::ARAVIS PkgConfig::LIBUSB)
+target_link_libraries(livgm_drivers PUBLIC livgm_core PRIVATE livgm_sim Eigen3::Eigen ZLIB::ZLIB spdlog::spdlog PkgConfig::ARAVIS PkgConfig::LIBUSB livgm_opencv)

@@ -148,6 +148,11 @@ AravisSettings readAravis(ConfigMap& map) {
         sim->finish();
         if (a.device.empty()) a.device = a.simulator.ip;
     }
+    if (auto preview = map.optionalMap("preview")) {
+        a.previewQuality = static_cast<int>(preview->optionalInteger("quality", 1, 100, 80));
+        a.previewRateHz = preview->optionalNumber("rate_hz", 0.1, 100, a.previewRateHz);
+        preview->finish();
+    }
     a.deviceClock = map.optionalChoice("device_clock", {"free", "rig"}, a.simulator.enabled ? "rig" : "free");
     return a;
 }

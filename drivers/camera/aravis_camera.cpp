@@ -40,6 +40,9 @@ AravisCamera::AravisCamera(const core::CameraDescription& description)
     : description_(description) {
     status_.triggerMode = description_.aravis.trigger;
     status_.temperatureC = std::nan("");
+    if (description_.aravis.previewQuality > 0) {
+        preview_.emplace(description_.aravis.previewQuality, description_.aravis.previewRateHz);
+    }
 }
 
 AravisCamera::~AravisCamera() {
@@ -346,7 +349,9 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
         status_.lastReceiveTimeNs = receivedNs;
         status_.clockOffsetNs = clock_.offsetNs().value_or(0);
     }
+    std::shared_ptr<core::CompressedImage> jpeg = preview_ ? preview_->maybeEncode(*image) : nullptr;
     bus_->publish({description_.topicPrefix + "/image_raw", std::move(image)});
+    if (jpeg) bus_->publish({description_.topicPrefix + "/image/compressed", std::move(jpeg)});
     bus_->publish({description_.topicPrefix + "/camera_info", std::move(info)});
     bus_->publish({description_.topicPrefix + "/frame_info", std::move(raw)});
 }

@@ -17,6 +17,7 @@
 
 #include "frame_clock.hpp"
 #include "genicam_settings.hpp"
+#include "jpeg_preview.hpp"
 #include "usb_link.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device.hpp"
@@ -69,6 +70,7 @@ class AravisCamera final : public Device {
     AppliedSettings applied_;
     ArvPixelFormat pixelFormat_ = 0;  // as the camera reads it back: frames must carry it
     FrameClock clock_;
+    std::optional<JpegPreview> preview_;
     Clock::time_point lastFrame_{};
     Clock::time_point nextAttempt_{};
     Clock::time_point nextTrigger_{};

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <thread>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "../../drivers/camera/aravis_camera.hpp"
 
 extern char** environ;
@@ -77,6 +79,7 @@ struct Seen {
     std::vector<std::shared_ptr<const core::Image>> images;
     size_t cameraInfo = 0;
     std::vector<std::shared_ptr<const core::FrameInfo>> frameInfo;
+    std::vector<std::shared_ptr<const core::CompressedImage>> jpeg;
     std::vector<std::shared_ptr<const core::CameraStatus>> status;
 };
 
@@ -84,6 +87,7 @@ void drain(core::MessageQueue& queue, Seen& seen) {
     while (auto m = queue.pop(0ms)) {
         if (m->topic == "/camera/image_raw") seen.images.push_back(std::get<std::shared_ptr<const core::Image>>(m->payload));
         if (m->topic == "/camera/camera_info") ++seen.cameraInfo;
+        if (m->topic == "/camera/image/compressed") seen.jpeg.push_back(std::get<std::shared_ptr<const core::CompressedImage>>(m->payload));
         if (m->topic == "/camera/frame_info") seen.frameInfo.push_back(std::get<std::shared_ptr<const core::FrameInfo>>(m->payload));
         if (m->topic == "/camera/status") seen.status.push_back(std::get<std::shared_ptr<const core::CameraStatus>>(m->payload));
     }
@@ -139,6 +143,27 @@ TEST(AravisCamera, StreamsBayerFramesFreeRunningAtTheRigRate) {
     EXPECT_TRUE(seen.status.front()->connected);
     EXPECT_NE(seen.status.front()->device.find("LIVGMTEST"), std::string::npos) << seen.status.front()->device;
     EXPECT_EQ(camera.status().malformed, 0u);
+}
+
+TEST(AravisCamera, TheJpegPreviewComesAtItsOwnRateBesideTheRawFrames) {
+    FakeCamera fake;
+    core::Bus bus;
+    auto d = fakeCamera("free", 20);
+    d.aravis.previewQuality = 80;
+    d.aravis.previewRateHz = 4;
+    AravisCamera camera(d);
+    ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
+    const Seen seen = runFor(camera, bus, 2000ms);
+    expectGoodFrames(seen, 30);
+    // 4 Hz over 2 s: about 8, each a JPEG of the whole frame.
+    EXPECT_GE(seen.jpeg.size(), 6u);
+    EXPECT_LE(seen.jpeg.size(), 10u);
+    for (const auto& j : seen.jpeg) {
+        EXPECT_EQ(j->format, "jpeg");
+        const cv::Mat decoded = cv::imdecode(j->data, cv::IMREAD_COLOR);
+        EXPECT_EQ(decoded.cols, 512);
+        EXPECT_EQ(decoded.rows, 512);
+    }
 }
 
 TEST(AravisCamera, ASoftwareTriggerExposesOneFramePerTrigger) {

@@ -49,7 +49,7 @@ target_include_directories(livgm_mapping_tests PRIVATE ${PROJECT_SOURCE_DIR}/tes
 # test, on GVCP port 3956: one at a time, and not beside hw/rigs/sim.yaml, whose simulated
 # camera serves the same port).
 add_executable(livgm_aravis_camera_tests ../integration/aravis_camera_test.cpp)
-target_link_libraries(livgm_aravis_camera_tests PRIVATE livgm_drivers PkgConfig::ARAVIS GTest::gtest_main)
+target_link_libraries(livgm_aravis_camera_tests PRIVATE livgm_drivers PkgConfig::ARAVIS livgm_opencv GTest::gtest_main)
 gtest_discover_tests(livgm_aravis_camera_tests DISCOVERY_TIMEOUT 30
     PROPERTIES RESOURCE_LOCK sim_rig_ports LABELS realtime)
 add_executable(livgm_sim_gige_camera_tests ../integration/sim_gige_camera_test.cpp)

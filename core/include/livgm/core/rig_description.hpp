@@ -93,6 +93,9 @@ struct AravisSettings {
     // time by the least-delayed offset, so late by the camera's smallest latency) or "rig" (a
     // camera synced to the rig clock by PTP, or the simulator).
     std::string deviceClock = "free";
+    // The JPEG preview on <prefix>/image/compressed: quality 1-100 at this rate (0: off).
+    int previewQuality = 0;
+    double previewRateHz = 2;
     // A simulated MV-CA013 (drivers/sim/sim_gige_camera) that the recorder serves over GigE
     // Vision on `ip` with Aravis's fake-camera machinery, rendering the world; the driver
     // then talks to it as to the real camera.
