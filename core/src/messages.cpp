@@ -21,6 +21,10 @@ size_t dataBytes(const CameraStatus& p) {
 }
 }  // namespace
 
+uint64_t failedBuffers(const CameraStatus& s) {
+    return s.timeouts + s.missingPacketFrames + s.aborted + s.sizeMismatches;
+}
+
 size_t payloadBytes(const Message& message) {
     return std::visit([](const auto& p) { return sizeof(*p) + dataBytes(*p); }, message.payload);
 }

@@ -179,7 +179,7 @@ void AravisCamera::onControlLost(ArvDevice*, gpointer self) {
     static_cast<AravisCamera*>(self)->controlLost_ = true;
 }
 
-void AravisCamera::close() {
+void AravisCamera::close(bool answers) {
     if (!camera_) return;
     readStreamStatistics();
     {
@@ -190,7 +190,7 @@ void AravisCamera::close() {
     }
     g_signal_handlers_disconnect_by_data(arv_camera_get_device(camera_), this);
     GError* error = nullptr;
-    if (!controlLost_) arv_camera_stop_acquisition(camera_, &error);
+    if (answers && !controlLost_) arv_camera_stop_acquisition(camera_, &error);
     takeError(error);
     g_object_unref(stream_);
     g_object_unref(camera_);
@@ -365,8 +365,7 @@ void AravisCamera::lose(const std::string& why) {
     }
     publishStatus(true);
     // A camera that is gone cannot be told to stop: letting go of it is all that is left.
-    controlLost_ = true;
-    close();
+    close(false);
     nextAttempt_ = Clock::now() + kRetryPeriod;
 }
 
@@ -418,8 +417,7 @@ core::CameraStatus AravisCamera::status() const {
 std::map<std::string, uint64_t> AravisCamera::counters() const {
     std::lock_guard lock(statusMutex_);
     return {{"frames", status_.frames},
-            {"failed_buffers", status_.timeouts + status_.missingPacketFrames + status_.aborted +
-                                   status_.sizeMismatches},
+            {"failed_buffers", core::failedBuffers(status_)},
             {"malformed", status_.malformed},
             {"underruns", status_.underruns},
             {"reconnects", status_.reconnects}};

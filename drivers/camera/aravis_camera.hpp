@@ -45,7 +45,8 @@ class AravisCamera final : public Device {
 
     // Opens, configures and starts streaming; on failure says why (and leaves nothing open).
     core::Status open();
-    void close();
+    // `answers`: the camera can still be told to stop acquiring (false once it is lost).
+    void close(bool answers = true);
     void run();
     void handle(ArvBuffer* buffer);
     void publish(ArvBuffer* buffer, const void* data, size_t size);

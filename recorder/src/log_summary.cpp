@@ -60,7 +60,7 @@ void noteChanges(DeviceHealth& d, const core::LidarStatus* before, const core::L
 // The same for a camera's status.
 void noteChanges(DeviceHealth& d, const core::CameraStatus* before, const core::CameraStatus& now) {
     const int64_t t = now.header.stamp.nanoseconds();
-    const uint64_t failed = now.timeouts + now.missingPacketFrames + now.aborted + now.sizeMismatches;
+    const uint64_t failed = core::failedBuffers(now);
     if (!before || before->connected != now.connected) {
         // The driver's error reads "lost: <why>" when the camera went away.
         const bool lost = now.lastError.rfind("lost: ", 0) == 0;

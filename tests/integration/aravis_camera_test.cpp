@@ -224,7 +224,7 @@ TEST(AravisCamera, AFrameWithLostPacketsIsCountedAndNeverPublished) {
     const Seen seen = runFor(camera, bus, 3000ms);
     expectGoodFrames(seen, 15);
     const auto s = camera.status();
-    const uint64_t failed = s.missingPacketFrames + s.timeouts + s.aborted + s.sizeMismatches;
+    const uint64_t failed = core::failedBuffers(s);
     std::printf("lost ratio 0.2 %%: %zu frames published, %llu failed, %llu packets missing, %llu resent\n",
                 seen.images.size(), static_cast<unsigned long long>(failed),
                 static_cast<unsigned long long>(s.missingPackets), static_cast<unsigned long long>(s.resentPackets));

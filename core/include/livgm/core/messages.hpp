@@ -137,6 +137,10 @@ struct CameraStatus {
     std::string lastError;
 };
 
+// The buffers a camera's stream failed (timed out, missing packets, aborted, wrong size): the one
+// sum that the driver's counters, `livgm log info` and the tests all mean by "failed".
+uint64_t failedBuffers(const CameraStatus& status);
+
 // The raw times of one camera frame, beside each image with its stamp (drivers/camera).
 struct FrameInfo {
     Header header;
