@@ -11,6 +11,8 @@ add_executable(livgm
     livgm/log_info_command.cpp
     livgm/log_recover_command.cpp
     livgm/record_command.cpp
+    livgm/sync_status_text.cpp
+    livgm/syncd_command.cpp
     livgm/render_camera.cpp
     livgm/render_command.cpp
     livgm/record_status.cpp
@@ -41,5 +43,5 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS livgm/report/repo
 configure_file(livgm/report/report_page.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/report_page.cpp @ONLY)
 target_sources(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/report_page.cpp)
 target_include_directories(livgm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated livgm)
-target_link_libraries(livgm PRIVATE livgm_drivers livgm_recorder livgm_mapping livgm_sim CLI11::CLI11 spdlog::spdlog Eigen3::Eigen ZLIB::ZLIB
+target_link_libraries(livgm PRIVATE livgm_drivers livgm_sync livgm_recorder livgm_mapping livgm_sim CLI11::CLI11 spdlog::spdlog Eigen3::Eigen ZLIB::ZLIB
     livgm_opencv)

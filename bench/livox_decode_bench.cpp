@@ -6,6 +6,7 @@
 #include <cstring>
 #include <random>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../drivers/livox/data_packet.hpp"
 #include "../drivers/livox/device_clock.hpp"
 #include "../drivers/livox/scan_assembler.hpp"
@@ -44,7 +45,7 @@ std::vector<std::vector<uint8_t>> oneSecondOfPackets(uint8_t dataType) {
 
 void decodeAndAssemble(benchmark::State& state, uint8_t dataType) {
     const auto packets = oneSecondOfPackets(dataType);
-    DeviceClock clock;
+    DeviceClock clock(std::make_shared<livgm::sync::MinDelayClock>());
     PacketGapDetector gaps(recordsPerPacket(dataType) * kAviaPointIntervalNs);
     ScanAssembler assembler(std::chrono::milliseconds(100), "livox_frame", 6);
     std::vector<PacketPoint> points;

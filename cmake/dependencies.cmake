@@ -13,6 +13,8 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 # GenICam cameras (GigE Vision, USB3 Vision); aravis-0.8.pc requires libusb-1.0's .pc too.
 pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+# GPIO lines for the sync service: libgpiod 1.6, the v1 character-device API (DESIGN.md §8).
+pkg_check_modules(GPIOD REQUIRED IMPORTED_TARGET libgpiod)
 # OpenCV's image parts only: Debian's libopencv-dev, which carries the CMake config, would bring
 # VTK and Qt, so the three component packages are found by hand as one target.
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)

@@ -10,6 +10,7 @@ add_library(livgm_core STATIC
     src/rig_description.cpp
     src/stamp.cpp
     src/status.cpp
+    src/sync_description.cpp
 )
 target_include_directories(livgm_core PUBLIC include)
 target_link_libraries(livgm_core PUBLIC yaml-cpp Threads::Threads)

@@ -6,7 +6,6 @@ add_library(livgm_drivers STATIC
     src/device_factory.cpp
     src/periodic_device.cpp
     camera/aravis_camera.cpp
-    camera/frame_clock.cpp
     camera/genicam_settings.cpp
     camera/jpeg_preview.cpp
     camera/pixel_format.cpp

@@ -6,6 +6,7 @@ add_library(livgm_recorder STATIC
     src/compression.cpp
     src/log_recovery.cpp
     src/log_summary.cpp
+    src/sync_health.cpp
     src/log_writer.cpp
     src/mcap_reader.cpp
     src/mcap_writer.cpp
@@ -23,6 +24,9 @@ file(READ msg/LidarStatus.msg LIVGM_LIDAR_STATUS_MSG)
 file(READ msg/ScanInfo.msg LIVGM_SCAN_INFO_MSG)
 file(READ msg/CameraStatus.msg LIVGM_CAMERA_STATUS_MSG)
 file(READ msg/FrameInfo.msg LIVGM_FRAME_INFO_MSG)
+file(READ msg/TriggerEvent.msg LIVGM_TRIGGER_EVENT_MSG)
+file(READ msg/ClockState.msg LIVGM_CLOCK_STATE_MSG)
+file(READ msg/SyncStatus.msg LIVGM_SYNC_STATUS_MSG)
 configure_file(src/livgm_msgs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp @ONLY)
 target_sources(livgm_recorder PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/livgm_msgs.cpp)
 target_include_directories(livgm_recorder PUBLIC include PRIVATE src)

@@ -27,5 +27,6 @@ Command addReplayCommand(CLI::App& app);
 Command addReportCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);
 Command addTrainCommand(CLI::App& app);
+Command addSyncdCommand(CLI::App& app);
 
 }  // namespace livgm::apps

@@ -191,7 +191,14 @@ int runLiveSession(const LiveSessionOptions& options, LiveSession& in) {
     recorder::ServiceNotifier notifier;
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
-    std::string stopReason = startDevices(in, bus);
+    std::string stopReason;
+    if (in.sync) {
+        if (auto s = in.sync->start(bus); !s.isOk()) {
+            spdlog::error("sync: {}", s.message());
+            stopReason = "error: sync: " + s.message();
+        }
+    }
+    if (stopReason.empty()) stopReason = startDevices(in, bus);
     if (stopReason.empty()) {
         spdlog::info("recording {} into {}{}", in.rig.name, dir.value(),
                      in.duration.count() > 0 ? "" : " until Ctrl-C");
@@ -203,6 +210,7 @@ int runLiveSession(const LiveSessionOptions& options, LiveSession& in) {
     // Stop in reverse order: a driver says goodbye to its device (stop sampling) before a
     // simulated device it depends on goes away.
     for (auto it = in.devices.rbegin(); it != in.devices.rend(); ++it) (void)(*it)->stop();
+    if (in.sync) in.sync->stop();
     for (auto& device : in.devices) {
         report.devices.push_back({device->name(), drivers::toString(device->state()),
                                   device->counters(), device->lastError()});

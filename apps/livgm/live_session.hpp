@@ -14,6 +14,7 @@
 #include "livgm/drivers/device.hpp"
 #include "livgm/recorder/recorder.hpp"
 #include "livgm/sim/world.hpp"
+#include "livgm/sync/sync_service.hpp"
 
 namespace livgm::apps {
 
@@ -45,6 +46,9 @@ struct LiveSession {
     recorder::RecorderOptions recorder;
     uint64_t queueBytes = 0;
     core::Duration statusEvery{};
+    // The device clocks, and the rig file's `sync:` lines when it has them; started before the
+    // devices and stopped after them. Null in a replay (the log's stamps are kept).
+    std::unique_ptr<sync::SyncService> sync;
     std::vector<std::unique_ptr<drivers::Device>> devices;
     std::shared_ptr<const sim::World> world;  // a simulated rig's world: writes gt/
     std::function<bool()> sourceFinished;     // a replay: the log has been played out

@@ -2,9 +2,12 @@
 // livgm log info: per-topic counts, rates, stamps, gaps and bytes of a log, and its health.
 #include <cstdio>
 #include <ctime>
+#include <fmt/format.h>
+
 #include <iostream>
 
 #include "commands.hpp"
+#include "sync_status_text.hpp"
 #include "livgm/recorder/log_summary.hpp"
 #include "log_summary_json.hpp"
 
@@ -82,6 +85,20 @@ void printDrops(const recorder::LogSummary& s) {
                 total == 0 ? "none" : list.c_str() + 2);
 }
 
+void printSync(const recorder::SyncHealth& sync) {
+    if (!sync.present) return;
+    std::string edges;
+    for (const auto& [line, n] : sync.risingEdges) edges += fmt::format("{}{} {}", edges.empty() ? "" : ", ", line, n);
+    std::printf("sync: %s\n", edges.empty() ? "no edges" : (edges + " rising edges").c_str());
+    if (sync.framesMatched + sync.framesUnmatched) {
+        std::printf("  camera frames on their trigger edge: %llu, with a fallback stamp: %llu\n",
+                    static_cast<unsigned long long>(sync.framesMatched),
+                    static_cast<unsigned long long>(sync.framesUnmatched));
+    }
+    if (sync.hasStatus) std::printf("  last status: %s\n", syncStatusLine(sync.last).c_str());
+    for (const auto& e : sync.events) std::printf("  %s  %s\n", utc(e.stampNs).c_str(), e.what.c_str());
+}
+
 void printText(const recorder::LogSummary& s) {
     const auto& scan = s.scan;
     std::printf("%s: %s, %s", s.path.c_str(), humanBytes(scan.fileSize).c_str(),
@@ -133,6 +150,7 @@ void printText(const recorder::LogSummary& s) {
         for (const auto& e : d.events)
             std::printf("  %s  %s\n", utc(e.stampNs).c_str(), e.what.c_str());
     }
+    printSync(s.sync);
     std::printf("%llu messages in %llu chunks\n",
                 static_cast<unsigned long long>(scan.messageCount),
                 static_cast<unsigned long long>(scan.chunkCount));

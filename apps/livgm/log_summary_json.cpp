@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "log_summary_json.hpp"
 
+#include "sync_status_text.hpp"
+
 #include "livgm/core/json_writer.hpp"
 
 namespace livgm::apps {
@@ -74,7 +76,19 @@ std::string logSummaryJson(const recorder::LogSummary& s) {
             j.beginObject().field("stamp_ns", e.stampNs).field("what", e.what).endObject();
         j.endArray().endObject();
     }
-    j.endArray().endObject();
+    j.endArray();
+    if (s.sync.present) {
+        j.key("sync").beginObject();
+        j.key("rising_edges").beginObject();
+        for (const auto& [line, n] : s.sync.risingEdges) j.field(line, n);
+        j.endObject();
+        j.field("frames_matched", s.sync.framesMatched).field("frames_unmatched", s.sync.framesUnmatched);
+        if (s.sync.hasStatus) j.key("last_status").raw(syncStatusJson(s.sync.last));
+        j.key("events").beginArray();
+        for (const auto& e : s.sync.events) j.beginObject().field("stamp_ns", e.stampNs).field("what", e.what).endObject();
+        j.endArray().endObject();
+    }
+    j.endObject();
     return j.str();
 }
 

@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
     auto* render = app.add_subcommand("render", "Render a Gaussian map (3DGS PLY) from the poses of a TUM file");
     commands[render] = livgm::apps::addRenderCommand(*render);
 
+    auto* syncd = app.add_subcommand(
+        "syncd", "The sync service: camera trigger and PPS on GPIO, GPRMC, edge capture, PTP watch");
+    commands[syncd] = livgm::apps::addSyncdCommand(*syncd);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -27,8 +27,13 @@ Command addRecordCommand(CLI::App& app) {
         session.command = "livgm record";
         std::string error = loadLiveSession(*options, *rigFile, session);
         if (error.empty()) {
+            auto sync = sync::SyncService::create(session.rig.sync);
+            if (sync.isOk()) session.sync = std::move(sync).value();
+            else error = session.rig.sourceFile + ": sync: " + sync.status().message();
+        }
+        if (error.empty()) {
             auto devices = drivers::createDevices(session.rig, drivers::DeviceMode::Live, {},
-                                                  &session.world);
+                                                  &session.world, session.sync.get());
             if (devices.isOk()) session.devices = std::move(devices).value();
             else error = devices.status().message();
         }

@@ -5,10 +5,11 @@
 
 namespace livgm::core {
 
-std::shared_ptr<MessageQueue> Bus::subscribe(std::string name, size_t capacity, size_t maxBytes) {
+std::shared_ptr<MessageQueue> Bus::subscribe(std::string name, size_t capacity, size_t maxBytes,
+                                             std::vector<std::string> topics) {
     auto queue = std::make_shared<MessageQueue>(capacity, maxBytes, &payloadBytes);
     std::lock_guard lock(mutex_);
-    subscribers_.push_back({std::move(name), queue, {}});
+    subscribers_.push_back({std::move(name), queue, std::move(topics), {}});
     return queue;
 }
 
@@ -17,6 +18,8 @@ void Bus::publish(const Message& message) {
     std::lock_guard lock(mutex_);
     ++published_;
     for (auto& subscriber : subscribers_) {
+        const auto& topics = subscriber.topics;
+        if (!topics.empty() && std::find(topics.begin(), topics.end(), message.topic) == topics.end()) continue;
         if (!subscriber.queue->tryPush(message)) ++subscriber.droppedByTopic[message.topic];
     }
 }

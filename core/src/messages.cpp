@@ -19,6 +19,12 @@ size_t dataBytes(const FrameInfo&) { return 0; }
 size_t dataBytes(const CameraStatus& p) {
     return p.device.size() + p.triggerMode.size() + p.lastError.size();
 }
+size_t dataBytes(const TriggerEvent& p) { return p.line.size(); }
+size_t dataBytes(const SyncStatus& p) {
+    size_t bytes = p.ptpPortState.size() + p.lastError.size();
+    for (const auto& c : p.clocks) bytes += sizeof(c) + c.name.size();
+    return bytes;
+}
 }  // namespace
 
 uint64_t failedBuffers(const CameraStatus& s) {

@@ -223,7 +223,19 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
         rig.hasWorld = true;
         rig.world = readWorld(std::move(*world));
     }
+    if (auto sync = root.optionalMap("sync")) rig.sync = readSyncDescription(*sync);
     root.finish();
+    for (const auto& c : rig.cameras) {
+        // On the hardware trigger the trigger sets the frame rate; a different rate_hz would be
+        // a rate the camera never runs at.
+        if (c.aravis.trigger == "line0" && rig.sync.cameraTrigger.enabled &&
+            std::abs(c.rateHz - rig.sync.cameraTrigger.rateHz) > 1e-9) {
+            root.fail("cameras", c.name + ": rate_hz " + std::to_string(static_cast<int>(c.rateHz)) +
+                                     " differs from sync.camera_trigger.rate_hz " +
+                                     std::to_string(rig.sync.cameraTrigger.rateHz) +
+                                     ": on line0 the trigger sets the frame rate; make them equal");
+        }
+    }
     if (rig.lidars.empty() && rig.imus.empty() && rig.cameras.empty()) {
         root.fail("", "the rig has no devices; add entries under lidars:, imus: or cameras:");
     }

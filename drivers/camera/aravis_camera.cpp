@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
@@ -36,8 +37,10 @@ std::string identityOf(ArvCamera* camera) {
 
 }  // namespace
 
-AravisCamera::AravisCamera(const core::CameraDescription& description)
-    : description_(description) {
+AravisCamera::AravisCamera(const core::CameraDescription& description, std::shared_ptr<core::ClockModel> clock,
+                           std::shared_ptr<core::ExposureMatcher> matcher)
+    : description_(description), clock_(std::move(clock)),
+      matcher_(description.aravis.trigger == "line0" ? std::move(matcher) : nullptr) {
     status_.triggerMode = description_.aravis.trigger;
     status_.temperatureC = std::nan("");
     if (description_.aravis.previewQuality > 0) {
@@ -129,7 +132,9 @@ core::Status AravisCamera::open() {
     pixelFormat_ = arv_camera_get_pixel_format(camera, &error);
     takeError(error);
     camera_ = camera, stream_ = stream, applied_ = std::move(applied).value();
-    clock_.reset();
+    // A camera found again may have restarted its clock and its frame ids.
+    clock_->reset();
+    if (matcher_) matcher_->cameraRestarted();
     lastFrame_ = nextTrigger_ = Clock::now();
     streaming_ = true;
     std::string readBack;
@@ -317,11 +322,21 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     // The system timestamp is when the first packet arrived, on CLOCK_REALTIME: rig time.
     const auto receivedNs = static_cast<int64_t>(arv_buffer_get_system_timestamp(buffer));
     auto image = std::make_shared<core::Image>();
-    const int64_t mapped = clock_.toRig(deviceNs, receivedNs);
+    // A camera without a clock (device time 0) gets its receive time.
+    if (deviceNs != 0) clock_->observe(deviceNs, core::Stamp::fromNanoseconds(receivedNs));
+    // Never later than its first packet: a frame exists before it is sent.
+    const int64_t mapped =
+        deviceNs != 0
+            ? std::min(receivedNs, clock_->toRig(deviceNs).value_or(core::Stamp::fromNanoseconds(receivedNs)).nanoseconds())
+            : receivedNs;
     // A camera on the rig clock (PTP, or the simulator) needs no mapping; the offset is still
     // followed, as the latency it is, for the status.
     const bool rigClock = description_.aravis.deviceClock == "rig" && deviceNs != 0;
-    image->header.stamp = core::Stamp::fromNanoseconds(rigClock ? deviceNs : mapped);
+    const auto frameId = static_cast<uint32_t>(arv_buffer_get_frame_id(buffer));
+    core::ExposureStamp exposure{core::Stamp::fromNanoseconds(rigClock ? deviceNs : mapped), false, 0};
+    // On the hardware trigger the frame takes the time of the edge that exposed it.
+    if (matcher_) exposure = matcher_->match(frameId, exposure.stamp);
+    image->header.stamp = exposure.stamp;
     // Received: when the whole frame is here and goes out (the first packet's time, Aravis's
     // system timestamp, stays in the status): logTime - publishTime is then the latency from
     // the stamp to publication.
@@ -337,7 +352,9 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     info->header = image->header;
     auto raw = std::make_shared<core::FrameInfo>();
     raw->header = image->header;
-    raw->frameId = static_cast<uint32_t>(arv_buffer_get_frame_id(buffer));
+    raw->frameId = frameId;
+    raw->triggerMatched = exposure.matched;
+    raw->triggerSequence = exposure.edgeSequence;
     raw->deviceTimeNs = deviceNs;
     raw->firstPacketTimeNs = receivedNs;
     raw->clockOffsetNs = image->header.stamp.nanoseconds() - deviceNs;
@@ -347,7 +364,7 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
         status_.lastFrameId = static_cast<uint32_t>(arv_buffer_get_frame_id(buffer));
         status_.lastDeviceTimeNs = deviceNs;
         status_.lastReceiveTimeNs = receivedNs;
-        status_.clockOffsetNs = clock_.offsetNs().value_or(0);
+        status_.clockOffsetNs = clock_->estimate().offsetNs;
     }
     std::shared_ptr<core::CompressedImage> jpeg = preview_ ? preview_->maybeEncode(*image) : nullptr;
     bus_->publish({description_.topicPrefix + "/image_raw", std::move(image)});

@@ -15,10 +15,10 @@
 #include <mutex>
 #include <thread>
 
-#include "frame_clock.hpp"
 #include "genicam_settings.hpp"
 #include "jpeg_preview.hpp"
 #include "usb_link.hpp"
+#include "livgm/core/clock_model.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device.hpp"
 
@@ -26,7 +26,10 @@ namespace livgm::drivers::camera {
 
 class AravisCamera final : public Device {
   public:
-    explicit AravisCamera(const core::CameraDescription& description);
+    // `clock`: the model of the camera's own clock; `matcher`: the sync service's match of
+    // frames to trigger edges, for a camera on Line0 (null: stamps from the clock model).
+    AravisCamera(const core::CameraDescription& description, std::shared_ptr<core::ClockModel> clock,
+                 std::shared_ptr<core::ExposureMatcher> matcher);
     ~AravisCamera() override;
 
     const std::string& name() const override { return description_.name; }
@@ -70,7 +73,8 @@ class AravisCamera final : public Device {
     ArvStream* stream_ = nullptr;
     AppliedSettings applied_;
     ArvPixelFormat pixelFormat_ = 0;  // as the camera reads it back: frames must carry it
-    FrameClock clock_;
+    std::shared_ptr<core::ClockModel> clock_;
+    std::shared_ptr<core::ExposureMatcher> matcher_;
     std::optional<JpegPreview> preview_;
     Clock::time_point lastFrame_{};
     Clock::time_point nextAttempt_{};

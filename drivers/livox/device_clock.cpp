@@ -14,7 +14,8 @@ std::optional<core::Stamp> DeviceClock::toRig(TimestampType type, int64_t device
     if (deviceNs < 0 || deviceNs > kLargest || (type == TimestampType::Pps && deviceNs >= 2 * kSecond)) {
         return std::nullopt;
     }
-    if (type != lastType_) offsetNs_.reset();
+    // Another time base: the pairs of the old one say nothing about the new one.
+    if (type != lastType_ && lastType_ == TimestampType::NoSync) free_->reset();
     switch (type) {
         case TimestampType::Ptp:  // the PTP master's time scale is the rig clock
         case TimestampType::Gps:  // UTC, already decoded
@@ -32,11 +33,10 @@ std::optional<core::Stamp> DeviceClock::toRig(TimestampType type, int64_t device
         default: break;
     }
     // No sync. A device clock that went backwards means the device restarted: start over.
-    if (lastType_ == type && deviceNs + kSecond < lastDeviceNs_) offsetNs_.reset(), ++resets_;
+    if (lastType_ == type && deviceNs + kSecond < lastDeviceNs_) free_->reset(), ++resets_;
     lastType_ = type, lastDeviceNs_ = deviceNs;
-    const int64_t offset = received.nanoseconds() - deviceNs;
-    if (!offsetNs_ || offset < *offsetNs_) offsetNs_ = offset;
-    return core::Stamp::fromNanoseconds(deviceNs + *offsetNs_);
+    free_->observe(deviceNs, received);
+    return free_->toRig(deviceNs);
 }
 
 uint32_t PacketGapDetector::observe(core::Stamp stamp) {

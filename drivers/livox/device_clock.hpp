@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: MIT
 // DeviceClock: maps an Avia packet's timestamp onto the rig clock, per timestamp type
-// (livox-sdk1-protocol.md §8). The sync service replaces the no-sync estimate with a
-// proper clock model once it exists; the raw device time always stays in /livox/status.
+// (livox-sdk1-protocol.md §8). A synced device (PTP, GPS, PPS) counts in rig time already; a
+// device without sync counts from power-up, and the sync service's model of its clock
+// (core::ClockModel, fed with every packet's receive time) maps it. The raw device time always
+// stays in /livox/status.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "data_packet.hpp"
+#include "livgm/core/clock_model.hpp"
 #include "livgm/core/stamp.hpp"
 
 namespace livgm::drivers::livox {
@@ -15,20 +19,21 @@ namespace livgm::drivers::livox {
 // Thread-bound: the driver's I/O thread.
 class DeviceClock {
 public:
+    // `free`: the model of this device's own clock, for packets without sync.
+    explicit DeviceClock(std::shared_ptr<core::ClockModel> free) : free_(std::move(free)) {}
+
     // Empty for a time no device sends: a PPS counter past 2 s, or a count beyond 2^62 ns
     // (146 years), which the arithmetic here could not hold.
     std::optional<core::Stamp> toRig(TimestampType type, int64_t deviceNs, core::Stamp received);
 
     // Forgets the offset estimate: after a reconnect the device may have restarted its clock.
-    void reset() { offsetNs_.reset(), ++resets_; }
+    void reset() { free_->reset(), ++resets_; }
 
     uint64_t ppsWraps() const { return ppsWraps_; }
     uint64_t resets() const { return resets_; }
 
 private:
-    // No sync: the device counts from power-up. The smallest (receive − device) seen is the
-    // offset with the least transport delay in it.
-    std::optional<int64_t> offsetNs_;
+    std::shared_ptr<core::ClockModel> free_;
     int64_t lastDeviceNs_ = 0;
     TimestampType lastType_ = TimestampType::NoSync;
     uint64_t ppsWraps_ = 0;

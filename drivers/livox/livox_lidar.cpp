@@ -37,8 +37,9 @@ int64_t packetPeriodNs(uint8_t dataType) {
 
 }  // namespace
 
-LivoxLidar::LivoxLidar(const core::LidarDescription& description)
+LivoxLidar::LivoxLidar(const core::LidarDescription& description, std::shared_ptr<core::ClockModel> clock)
     : description_(description),
+      clock_(std::move(clock)),
       gaps_(packetPeriodNs(2)),
       assembler_(description.scanPeriod, description.frameId, kAviaLines) {
     status_.header.frameId = description.frameId;

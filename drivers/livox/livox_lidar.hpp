@@ -23,7 +23,8 @@ namespace livgm::drivers::livox {
 
 class LivoxLidar final : public Device {
   public:
-    explicit LivoxLidar(const core::LidarDescription& description);
+    // `clock`: the model of the device's own clock (used while it has no time sync).
+    LivoxLidar(const core::LidarDescription& description, std::shared_ptr<core::ClockModel> clock);
     ~LivoxLidar() override;
 
     const std::string& name() const override { return description_.name; }

@@ -54,7 +54,8 @@ bool SimAvia::mayReach(uint32_t address) const {
     return options_.allowNonLoopback || net::isLoopback(address);
 }
 
-Status SimAvia::configure(core::Bus&) {
+Status SimAvia::configure(core::Bus& bus) {
+    if (options_.ppsFromSync) ppsInput_ = bus.subscribe(name() + " pps input", 64, 0, {"/sync/trigger"});
     if (!mayReach(options_.host.address)) {
         return Status(StatusCode::InvalidInput,
                       "the simulated Avia sends only to loopback addresses; " +
@@ -109,6 +110,9 @@ uint32_t SimAvia::statusWord() const {
             break;
         case TimestampType::Pps:
             s.ppsOk = true, s.timeSync = TimeSyncSource::Pps;
+            if (options_.ppsFromSync && !ppsEdgeFor(core::rigNow())) {
+                s.ppsOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
+            }
             break;
         default:
             break;
@@ -246,8 +250,28 @@ void SimAvia::controlLoop() {
     }
 }
 
+void SimAvia::takePpsEdges() {
+    if (!ppsInput_) return;
+    while (auto m = ppsInput_->pop(std::chrono::milliseconds(0))) {
+        const auto* e = std::get_if<std::shared_ptr<const core::TriggerEvent>>(&m->payload);
+        if (!e || (*e)->line != "pps" || (*e)->edge != 1) continue;
+        previousPps_ = lastPps_.load();
+        lastPps_ = (*e)->header.stamp.nanoseconds();
+    }
+}
+
+std::optional<int64_t> SimAvia::ppsEdgeFor(core::Stamp t) const {
+    for (const int64_t edge : {lastPps_.load(), previousPps_.load()}) {
+        if (edge != 0 && edge <= t.nanoseconds() && t.nanoseconds() - edge < 1'500'000'000) return edge;
+    }
+    return std::nullopt;
+}
+
 void SimAvia::stamp(PacketHeader& header, core::Stamp t) const {
-    const TimestampType type = timeSyncLost_ ? TimestampType::NoSync : options_.timeSync;
+    TimestampType type = timeSyncLost_ ? TimestampType::NoSync : options_.timeSync;
+    // A PPS input that went silent: the counter has nothing to count from.
+    const auto ppsEdge = options_.ppsFromSync ? ppsEdgeFor(t) : std::nullopt;
+    if (type == TimestampType::Pps && options_.ppsFromSync && !ppsEdge) type = TimestampType::NoSync;
     header.timestampType = type;
     switch (type) {
         case TimestampType::Ptp:
@@ -256,10 +280,11 @@ void SimAvia::stamp(PacketHeader& header, core::Stamp t) const {
         case TimestampType::Gps:
             encodeUtcTimestamp(t.nanoseconds(), header.timestamp);
             break;
-        case TimestampType::Pps:
-            encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds() % 1'000'000'000),
-                               header.timestamp);
+        case TimestampType::Pps: {
+            const int64_t since = ppsEdge ? t.nanoseconds() - *ppsEdge : t.nanoseconds() % 1'000'000'000;
+            encodeU64Timestamp(static_cast<uint64_t>(since), header.timestamp);
             break;
+        }
         default:
             encodeU64Timestamp(static_cast<uint64_t>((t - powerOn_).count()), header.timestamp);
             break;
@@ -274,6 +299,7 @@ void SimAvia::sendPoints(core::Stamp start) {
         std::lock_guard lock(mutex_);
         mode = returnMode_, spherical = spherical_, to = hostData_;
     }
+    takePpsEdges();
     PacketHeader header;
     header.dataType = pointDataType(mode, spherical);
     header.statusWord = statusWord();
@@ -420,6 +446,7 @@ core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
     o.hostTimeout = spec.hostTimeout;
     o.extrinsic = spec.extrinsic;
     o.rangeNoiseM = spec.rangeNoiseM;
+    o.ppsFromSync = spec.ppsFromSync;
     return std::unique_ptr<SimulatedAvia>(std::make_unique<sim::SimAvia>(o, std::move(world)));
 }
 

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "../livox/commands.hpp"
@@ -32,6 +33,11 @@ struct SimAviaOptions {
     std::chrono::milliseconds hostTimeout{5000};
     core::Extrinsic extrinsic;
     double rangeNoiseM = 0.02;
+    // With timeSync Pps: the PPS is the sync service's `pps` line (its rising edges on
+    // /sync/trigger), as the rig wires it to the Avia's sync input; without edges for 1.5 s the
+    // device counts from power-up again and reports its time sync abnormal. Otherwise the PPS is
+    // assumed on every whole second of rig time.
+    bool ppsFromSync = false;
 };
 
 // Thread-safe: the fault controls may be called from any thread while it runs.
@@ -87,6 +93,13 @@ class SimAvia final : public SimulatedAvia {
     std::atomic<bool> sampling_{false};
     std::atomic<bool> errorState_{false};
     std::atomic<bool> timeSyncLost_{false};
+    // The PPS input (ppsFromSync): the latest two rising edges seen, rig ns (0: none).
+    std::shared_ptr<core::MessageQueue> ppsInput_;
+    std::atomic<int64_t> lastPps_{0};
+    std::atomic<int64_t> previousPps_{0};
+    void takePpsEdges();
+    // The PPS edge a packet measured at `t` counts from; empty while the input is silent.
+    std::optional<int64_t> ppsEdgeFor(core::Stamp t) const;
     std::atomic<uint32_t> toDrop_{0};
     std::atomic<uint64_t> broadcasts_{0}, packets_{0}, imuPackets_{0}, commands_{0}, badFrames_{0};
     uint64_t shot_ = 0;  // data thread only

@@ -14,7 +14,7 @@
 namespace livgm::drivers {
 namespace {
 
-SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d) {
+SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d, const core::SyncDescription& sync) {
     SimulatedAviaSpec spec;
     spec.name = d.name + "-sim";
     spec.ip = d.livox.simulator.ip;
@@ -24,6 +24,8 @@ SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d) {
     spec.timeSync = d.livox.simulator.timeSync;
     spec.extrinsic = d.extrinsic;
     spec.rangeNoiseM = d.rangeNoiseM;
+    // On a rig whose sync service drives a PPS line, that line is what the Avia's input sees.
+    spec.ppsFromSync = sync.pps.enabled && spec.timeSync == "pps";
     return spec;
 }
 
@@ -46,7 +48,7 @@ core::ImuDescription builtInImuOf(const core::LidarDescription& d) {
 
 core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
     const core::RigDescription& rig, DeviceMode mode, std::optional<core::Stamp> worldOrigin,
-    std::shared_ptr<const sim::World>* worldOut) {
+    std::shared_ptr<const sim::World>* worldOut, core::ClockProvider* clocks) {
     std::vector<std::unique_ptr<Device>> devices;
     // Every simulated device of a rig draws from one world with one time origin, so LiDAR,
     // IMU and camera agree on where the rig is at any instant.
@@ -62,6 +64,10 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
         return core::Status(
             core::StatusCode::InvalidInput,
             rig.sourceFile + ": device '" + name + "' is simulated but the rig has no world");
+    };
+    const auto needClocks = [&](const std::string& name) -> core::Status {
+        if (clocks) return core::Status::ok();
+        return core::Status(core::StatusCode::Internal, "device '" + name + "' needs the sync service's clock models");
     };
     for (const auto& d : rig.lidars) {
         if (d.driver == "livox" && mode == DeviceMode::Offline) {
@@ -79,14 +85,15 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
             if (d.livox.simulator.enabled) {
                 // The simulated device comes first, so it is up when its driver starts listening.
                 if (auto s = needWorld(d.name); !s.isOk()) return s;
-                auto avia = createSimulatedAvia(simulatedAviaSpec(d), world);
+                auto avia = createSimulatedAvia(simulatedAviaSpec(d, rig.sync), world);
                 if (!avia.isOk()) {
                     return core::Status(core::StatusCode::InvalidInput,
                                         rig.sourceFile + ": " + d.name + ".simulator: " + avia.status().message());
                 }
                 devices.push_back(std::move(avia).value());
             }
-            devices.push_back(std::make_unique<livox::LivoxLidar>(d));
+            if (auto s = needClocks(d.name); !s.isOk()) return s;
+            devices.push_back(std::make_unique<livox::LivoxLidar>(d, clocks->clockFor("lidar/" + d.name)));
             continue;
         }
         if (auto s = needWorld(d.name); !s.isOk()) return s;
@@ -114,7 +121,9 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
                 if (auto s = needWorld(d.name); !s.isOk()) return s;
                 devices.push_back(std::make_unique<sim::SimGigeCamera>(d, world));
             }
-            devices.push_back(std::make_unique<camera::AravisCamera>(d));
+            if (auto s = needClocks(d.name); !s.isOk()) return s;
+            devices.push_back(std::make_unique<camera::AravisCamera>(d, clocks->clockFor("camera/" + d.name),
+                                                                     clocks->exposureMatcher()));
             continue;
         }
         if (auto s = needWorld(d.name); !s.isOk()) return s;

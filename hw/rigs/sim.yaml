@@ -67,3 +67,14 @@ cameras:
       # Aravis's fake camera serves only an address an interface holds: 127.0.0.1 here, so
       # arv-fake-gv-camera-0.8 cannot run beside this rig.
       simulator: {ip: 127.0.0.1, serial: SIMCA013}
+
+sync:
+  # The sync service, in-process (livgm record) or on its own (livgm syncd). This rig has no GPIO,
+  # so its lines are on a fake chip that exists only in this process; on the rig, name the chip
+  # (gpio_chip: /dev/gpiochip0) and the header's line offsets.
+  gpio_chip: fake
+  camera_trigger: {line: 17, rate_hz: 10, width_us: 1000}   # edges at .000, .100, ... of rig time
+  pps: {line: 18, width_ms: 100}                            # for the Avia's sync input
+  capture:
+    # The camera's exposure-active output, jumpered back to an input in the fake chip.
+    - {name: exposure, line: 22, edges: rising, fake_source: 17}

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "livgm/recorder/ros2_encoding.hpp"
+#include "ros2_schemas.hpp"
 
 namespace livgm::recorder {
 
@@ -105,6 +106,7 @@ LogSummary summarizeLog(const std::string& path) {
     std::map<uint16_t, core::LidarStatus> lastStatus;
     std::map<uint16_t, core::CameraStatus> lastCameraStatus;
     std::map<uint16_t, std::vector<int64_t>> stamps;
+    SyncHealthTracker sync;
 
     ScanCallbacks callbacks;
     callbacks.onSchema = [&](const SchemaRecord& s) { schemaNames[s.id] = s.name; };
@@ -135,6 +137,7 @@ LogSummary summarizeLog(const std::string& path) {
         ++t.messages;
         t.bytes += m.data.size();
         stamps[m.channelId].push_back(stamp);
+        sync.add(t.schema, m.data, stamp);
         const auto it = statusChannels.find(m.channelId);
         if (it != statusChannels.end() && summary.devices[it->second].camera) {
             if (const auto status = decodeCameraStatus(m.data)) {
@@ -159,8 +162,11 @@ LogSummary summarizeLog(const std::string& path) {
     };
     summary.scan = scanMcapFile(path, callbacks);
     for (const auto& [channel, index] : byChannel) {
+        // /sync/trigger interleaves the edges of several lines: not one periodic stream.
+        if (summary.topics[index].schema == schemas::triggerEvent().name) continue;
         findAnomalies(stamps[channel], summary.topics[index]);
     }
+    summary.sync = sync.health();
 
     if (summary.scan.statistics) {
         const auto& stats = *summary.scan.statistics;

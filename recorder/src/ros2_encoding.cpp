@@ -166,6 +166,48 @@ std::vector<uint8_t> encodeCdr(const core::FrameInfo& info) {
     w.put<int64_t>(info.deviceTimeNs);
     w.put<int64_t>(info.firstPacketTimeNs);
     w.put<int64_t>(info.clockOffsetNs);
+    w.put<uint8_t>(info.triggerMatched);
+    w.put<uint32_t>(info.triggerSequence);
+    return w.take();
+}
+
+std::vector<uint8_t> encodeCdr(const core::TriggerEvent& e) {
+    CdrWriter w(96);
+    putHeader(w, e.header);
+    w.string(e.line);
+    w.put<uint8_t>(e.edge);
+    w.put<uint32_t>(e.sequence);
+    w.put<int64_t>(e.rawTimeNs);
+    w.put<uint8_t>(e.generated);
+    return w.take();
+}
+
+// Field order is recorder/msg/SyncStatus.msg's (and ClockState.msg's for each clock).
+std::vector<uint8_t> encodeCdr(const core::SyncStatus& s) {
+    CdrWriter w(256 + 96 * s.clocks.size());
+    putHeader(w, s.header);
+    w.put<uint32_t>(static_cast<uint32_t>(s.clocks.size()));
+    for (const auto& c : s.clocks) {
+        w.string(c.name);
+        w.put<uint8_t>(c.valid);
+        w.put<int64_t>(c.offsetNs);
+        w.put<int64_t>(c.referenceDeviceNs);
+        w.put<double>(c.driftPpm);
+        w.put<double>(c.uncertaintyNs);
+        for (uint64_t v : {c.pairs, c.outliers, c.resets}) w.put<uint64_t>(v);
+    }
+    w.put<uint8_t>(s.realtimePriority);
+    for (uint64_t v : {s.triggerEdges, s.ppsEdges, s.nmeaSentences, s.missedEdges}) w.put<uint64_t>(v);
+    w.put<int64_t>(s.lastLatenessNs);
+    w.put<int64_t>(s.maxLatenessNs);
+    for (uint64_t v : {s.capturedEdges, s.framesMatched, s.framesUnmatched}) w.put<uint64_t>(v);
+    w.put<uint8_t>(s.ptpEnabled);
+    w.put<uint8_t>(s.ptpReachable);
+    w.string(s.ptpPortState);
+    w.put<uint8_t>(s.ptpMasterPresent);
+    w.put<int64_t>(s.ptpOffsetNs);
+    w.put<int64_t>(s.ptpPathDelayNs);
+    w.string(s.lastError);
     return w.take();
 }
 
@@ -342,7 +384,64 @@ std::optional<core::FrameInfo> decodeFrameInfo(std::span<const uint8_t> cdr) {
     info.firstPacketTimeNs = r.get<int64_t>();
     info.clockOffsetNs = r.get<int64_t>();
     if (!r.ok()) return std::nullopt;
+    // Logs written before the sync service end here.
+    const bool matched = r.get<uint8_t>() != 0;
+    const uint32_t sequence = r.get<uint32_t>();
+    if (r.ok()) info.triggerMatched = matched, info.triggerSequence = sequence;
     return info;
+}
+
+std::optional<core::TriggerEvent> decodeTriggerEvent(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::TriggerEvent e;
+    e.header = readHeader(r);
+    e.line = r.string();
+    e.edge = r.get<uint8_t>();
+    e.sequence = r.get<uint32_t>();
+    e.rawTimeNs = r.get<int64_t>();
+    e.generated = r.get<uint8_t>() != 0;
+    if (!r.ok()) return std::nullopt;
+    return e;
+}
+
+std::optional<core::SyncStatus> decodeSyncStatus(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::SyncStatus s;
+    s.header = readHeader(r);
+    const uint32_t n = r.get<uint32_t>();
+    if (!r.ok() || n > 256) return std::nullopt;  // a rig has a handful of clocks
+    for (uint32_t i = 0; i < n && r.ok(); ++i) {
+        core::ClockState c;
+        c.name = r.string();
+        c.valid = r.get<uint8_t>() != 0;
+        c.offsetNs = r.get<int64_t>();
+        c.referenceDeviceNs = r.get<int64_t>();
+        c.driftPpm = r.get<double>();
+        c.uncertaintyNs = r.get<double>();
+        c.pairs = r.get<uint64_t>();
+        c.outliers = r.get<uint64_t>();
+        c.resets = r.get<uint64_t>();
+        s.clocks.push_back(std::move(c));
+    }
+    s.realtimePriority = r.get<uint8_t>() != 0;
+    s.triggerEdges = r.get<uint64_t>();
+    s.ppsEdges = r.get<uint64_t>();
+    s.nmeaSentences = r.get<uint64_t>();
+    s.missedEdges = r.get<uint64_t>();
+    s.lastLatenessNs = r.get<int64_t>();
+    s.maxLatenessNs = r.get<int64_t>();
+    s.capturedEdges = r.get<uint64_t>();
+    s.framesMatched = r.get<uint64_t>();
+    s.framesUnmatched = r.get<uint64_t>();
+    s.ptpEnabled = r.get<uint8_t>() != 0;
+    s.ptpReachable = r.get<uint8_t>() != 0;
+    s.ptpPortState = r.string();
+    s.ptpMasterPresent = r.get<uint8_t>() != 0;
+    s.ptpOffsetNs = r.get<int64_t>();
+    s.ptpPathDelayNs = r.get<int64_t>();
+    s.lastError = r.string();
+    if (!r.ok()) return std::nullopt;
+    return s;
 }
 
 std::optional<core::ScanInfo> decodeScanInfo(std::span<const uint8_t> cdr) {
@@ -377,6 +476,8 @@ std::optional<core::Payload> decodePayload(const std::string& schema,
     if (schema == schemas::scanInfo().name) return shared(decodeScanInfo(cdr), received);
     if (schema == schemas::cameraStatus().name) return shared(decodeCameraStatus(cdr), received);
     if (schema == schemas::frameInfo().name) return shared(decodeFrameInfo(cdr), received);
+    if (schema == schemas::triggerEvent().name) return shared(decodeTriggerEvent(cdr), received);
+    if (schema == schemas::syncStatus().name) return shared(decodeSyncStatus(cdr), received);
     return std::nullopt;
 }
 
@@ -396,6 +497,8 @@ const Ros2Schema& schemaOf(const core::LidarStatus&) { return schemas::lidarStat
 const Ros2Schema& schemaOf(const core::ScanInfo&) { return schemas::scanInfo(); }
 const Ros2Schema& schemaOf(const core::CameraStatus&) { return schemas::cameraStatus(); }
 const Ros2Schema& schemaOf(const core::FrameInfo&) { return schemas::frameInfo(); }
+const Ros2Schema& schemaOf(const core::TriggerEvent&) { return schemas::triggerEvent(); }
+const Ros2Schema& schemaOf(const core::SyncStatus&) { return schemas::syncStatus(); }
 
 }  // namespace
 

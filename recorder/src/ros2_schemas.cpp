@@ -106,6 +106,17 @@ const Ros2Schema& frameInfo() {
     return s;
 }
 
+const Ros2Schema& triggerEvent() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/TriggerEvent", triggerEventMsg(), kHeaderDeps);
+    return s;
+}
+
+const Ros2Schema& syncStatus() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/SyncStatus", syncStatusMsg(),
+                                        withHeader({{"livgm_msgs/ClockState", clockStateMsg()}}));
+    return s;
+}
+
 const Ros2Schema& scanInfo() {
     static const Ros2Schema s = compose("livgm_msgs/msg/ScanInfo", scanInfoMsg(), kHeaderDeps);
     return s;

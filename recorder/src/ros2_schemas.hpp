@@ -15,11 +15,16 @@ const Ros2Schema& lidarStatus();
 const Ros2Schema& scanInfo();
 const Ros2Schema& cameraStatus();
 const Ros2Schema& frameInfo();
+const Ros2Schema& triggerEvent();
+const Ros2Schema& syncStatus();
 
 // The text of recorder/msg/LidarStatus.msg, generated at build time.
 const char* lidarStatusMsg();
 const char* scanInfoMsg();
 const char* cameraStatusMsg();
 const char* frameInfoMsg();
+const char* triggerEventMsg();
+const char* clockStateMsg();
+const char* syncStatusMsg();
 
 }  // namespace livgm::recorder::schemas

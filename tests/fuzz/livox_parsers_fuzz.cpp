@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../../drivers/livox/commands.hpp"
 #include "../../drivers/livox/control_frame.hpp"
 #include "../../drivers/livox/data_packet.hpp"
@@ -29,7 +30,7 @@ void controlFrame(std::span<const uint8_t> d) {
 }
 
 void dataPacket(std::span<const uint8_t> d) {
-    static DeviceClock clock;
+    static DeviceClock clock(std::make_shared<livgm::sync::MinDelayClock>());
     static PacketGapDetector gaps(400'000);
     static ScanAssembler assembler(std::chrono::milliseconds(100), "fuzz", 6);
     PacketHeader header;

@@ -11,6 +11,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../../drivers/camera/aravis_camera.hpp"
 
 extern char** environ;
@@ -134,7 +135,7 @@ void expectGoodFrames(const Seen& seen, size_t atLeast) {
 TEST(AravisCamera, StreamsBayerFramesFreeRunningAtTheRigRate) {
     FakeCamera fake;
     core::Bus bus;
-    AravisCamera camera(fakeCamera("free", 20));
+    AravisCamera camera(fakeCamera("free", 20), std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
     const Seen seen = runFor(camera, bus, 2000ms);
     expectGoodFrames(seen, 30);  // 40 at 20 Hz in 2 s
@@ -151,7 +152,7 @@ TEST(AravisCamera, TheJpegPreviewComesAtItsOwnRateBesideTheRawFrames) {
     auto d = fakeCamera("free", 20);
     d.aravis.previewQuality = 80;
     d.aravis.previewRateHz = 4;
-    AravisCamera camera(d);
+    AravisCamera camera(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
     const Seen seen = runFor(camera, bus, 2000ms);
     expectGoodFrames(seen, 30);
@@ -169,7 +170,7 @@ TEST(AravisCamera, TheJpegPreviewComesAtItsOwnRateBesideTheRawFrames) {
 TEST(AravisCamera, ASoftwareTriggerExposesOneFramePerTrigger) {
     FakeCamera fake;
     core::Bus bus;
-    AravisCamera camera(fakeCamera("software", 10));
+    AravisCamera camera(fakeCamera("software", 10), std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
     const Seen seen = runFor(camera, bus, 2000ms);
     expectGoodFrames(seen, 15);  // 20 triggers in 2 s
@@ -181,7 +182,7 @@ TEST(AravisCamera, AValueTheCameraRefusesNamesTheFeatureAndTheRange) {
     core::Bus bus;
     auto d = fakeCamera("free", 20);
     d.exposureUs = 5;  // the fake allows 10 us to 10 s
-    AravisCamera camera(d);
+    AravisCamera camera(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     const auto status = camera.configure(bus);
     ASSERT_FALSE(status.isOk());
     EXPECT_NE(status.message().find("ExposureTime"), std::string::npos) << status.message();
@@ -189,7 +190,7 @@ TEST(AravisCamera, AValueTheCameraRefusesNamesTheFeatureAndTheRange) {
 
     d = fakeCamera("free", 20);
     d.width = 4096;  // the fake's sensor is 2048 wide
-    AravisCamera wide(d);
+    AravisCamera wide(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     const auto tooWide = wide.configure(bus);
     ASSERT_FALSE(tooWide.isOk());
     EXPECT_NE(tooWide.message().find("Width"), std::string::npos) << tooWide.message();
@@ -202,13 +203,13 @@ TEST(AravisCamera, AnAbsentCameraIsAClearErrorOnlyWhenRequired) {
     d.aravis.device = "127.0.0.93";  // nobody there
     d.aravis.discoveryTimeoutS = 0.5;
     d.aravis.required = true;
-    AravisCamera required(d);
+    AravisCamera required(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     const auto status = required.configure(bus);
     ASSERT_FALSE(status.isOk());
     EXPECT_NE(status.message().find("no camera '127.0.0.93' answered"), std::string::npos) << status.message();
 
     d.aravis.required = false;
-    AravisCamera optional(d);
+    AravisCamera optional(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     EXPECT_TRUE(optional.configure(bus).isOk());
     EXPECT_NE(optional.lastError().find("127.0.0.93"), std::string::npos);
 }
@@ -219,7 +220,7 @@ TEST(AravisCamera, AnAbsentCameraIsAClearErrorOnlyWhenRequired) {
 TEST(AravisCamera, AFrameWithLostPacketsIsCountedAndNeverPublished) {
     FakeCamera fake({"-r", "2"});
     core::Bus bus;
-    AravisCamera camera(fakeCamera("free", 20));
+    AravisCamera camera(fakeCamera("free", 20), std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
     const Seen seen = runFor(camera, bus, 3000ms);
     expectGoodFrames(seen, 15);
@@ -241,7 +242,7 @@ TEST(AravisCamera, ACameraThatGoesAwayIsLostThenFoundAgain) {
     auto fake = std::make_unique<FakeCamera>();
     core::Bus bus;
     auto d = fakeCamera("free", 20);
-    AravisCamera camera(d);
+    AravisCamera camera(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(camera.configure(bus).isOk()) << camera.lastError();
     auto queue = bus.subscribe("test", 10000);
     Seen seen;

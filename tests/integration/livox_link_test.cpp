@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <thread>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../../drivers/livox/livox_lidar.hpp"
 #include "../../drivers/sim/sim_avia.hpp"
 
@@ -103,7 +104,7 @@ TEST(LivoxLink, BringsTheDeviceUpAndStreamsScansImuAndStatus) {
     auto sim = makeSim(a, "3JEDJ0000000001", world);
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000001"));
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000001"), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s)) << driver.lastError();
@@ -167,7 +168,7 @@ TEST_P(LivoxReturnModes, ScansCarryEveryReturn) {
     auto sim = makeSim(a, "3JEDJ000000000" + std::to_string(returns), walkingWorld());
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "", "/livox", mode));
+    livox::LivoxLidar driver(lidarFor(a, "", "/livox", mode), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -201,7 +202,7 @@ TEST(LivoxLink, ReconnectsWhenTheDeviceComesBack) {
     auto sim = makeSim(a, "3JEDJ0000000005", world);
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000005"));
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000005"), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -233,7 +234,7 @@ TEST(LivoxLink, GarbageAndStrangersAreCountedAndDropped) {
     auto sim = makeSim(a, "3JEDJ0000000006", walkingWorld());
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000006"));
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000006"), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -279,7 +280,7 @@ TEST(LivoxLink, LostPacketsAreCountedPerScanAndNeverZeroFilled) {
     auto sim = makeSim(a, "3JEDJ0000000009", walkingWorld());
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000009"));
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000009"), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -311,7 +312,7 @@ TEST(LivoxLink, DeviceErrorAndLostTimeSyncShowOnTheStatusTopic) {
     auto sim = makeSim(a, "3JEDJ0000000007", walkingWorld(), "ptp");
     core::Bus bus;
     auto queue = bus.subscribe("test", 100000);
-    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000007"));
+    livox::LivoxLidar driver(lidarFor(a, "3JEDJ0000000007"), std::make_shared<sync::MinDelayClock>());
     ASSERT_TRUE(driver.configure(bus).isOk());
     ASSERT_TRUE(driver.start().isOk());
     ASSERT_TRUE(waitFor([&] { return driver.isStreaming(); }, 8s));
@@ -349,8 +350,8 @@ TEST(LivoxLink, SeveralAviasEachWithTheirCodeAndTopics) {
     auto right = makeSim(a, "3JEDJ00000000R1", world, "none", "127.0.0.41");
     core::Bus bus;
     auto queue = bus.subscribe("test", 200000);
-    livox::LivoxLidar driverLeft(lidarFor(a, "3JEDJ00000000L1", "/left"));
-    livox::LivoxLidar driverRight(lidarFor(a, "3JEDJ00000000R1", "/right"));
+    livox::LivoxLidar driverLeft(lidarFor(a, "3JEDJ00000000L1", "/left"), std::make_shared<sync::MinDelayClock>());
+    livox::LivoxLidar driverRight(lidarFor(a, "3JEDJ00000000R1", "/right"), std::make_shared<sync::MinDelayClock>());
     for (auto* d : {&driverLeft, &driverRight})
         ASSERT_TRUE(d->configure(bus).isOk() && d->start().isOk());
     ASSERT_TRUE(waitFor([&] { return driverLeft.isStreaming() && driverRight.isStreaming(); }, 8s));

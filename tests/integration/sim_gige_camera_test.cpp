@@ -5,6 +5,7 @@
 
 #include <thread>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../../drivers/camera/aravis_camera.hpp"
 #include "../../drivers/sim/sim_gige_camera.hpp"
 #include "livgm/sim/world.hpp"
@@ -38,7 +39,7 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
     core::Bus bus;
     sim::SimGigeCamera simulator(d, world.value());
     ASSERT_TRUE(simulator.configure(bus).isOk());
-    camera::AravisCamera driver(d);
+    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
     auto queue = bus.subscribe("test", 1000);
     ASSERT_TRUE(driver.start().isOk());
@@ -74,7 +75,7 @@ TEST(SimGigeCamera, OnLine0EachEdgeOfTheTriggerLineExposesOneFrameOnTheRigClocks
     sim::SimGigeCamera simulator(d, world.value());
     ASSERT_TRUE(simulator.configure(bus).isOk());
     ASSERT_TRUE(simulator.start().isOk());
-    camera::AravisCamera driver(d);
+    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
     auto queue = bus.subscribe("test", 1000);
     ASSERT_TRUE(driver.start().isOk());

@@ -30,6 +30,17 @@ check "gt/trajectory.tum covers the recording ($poses poses at 5 ms)" test "$pos
 # The walk: held at its first pose until every device streams, then still for still_s.
 "$livgm" log info "$session/log_000.mcap" --json >"$work/info.json"
 first_scan=$(json 'j.topics.find(t => t.topic === "/livox/lidar").first_stamp_ns' <"$work/info.json")
+# The sync service ran in-process: the camera trigger at 10 Hz, and the camera's frames carry
+# the time of the trigger edge that exposed them.
+edges=$(json 'j.sync.rising_edges.camera_trigger' <"$work/info.json")
+matched=$(json 'j.sync.frames_matched' <"$work/info.json")
+unmatched=$(json 'j.sync.frames_unmatched' <"$work/info.json")
+echo "sync: $edges trigger edges, $matched frames on their edge, $unmatched with a fallback stamp"
+check "the trigger ran at 10 Hz ($edges edges in ${duration} s)" holds "$edges >= ${duration}0 - 5"
+# (The simulated camera fires the fake's trigger 2 ms ahead of each edge from its own thread; with
+# both cores busy a frame now and then comes off its edge, and is flagged, not mismatched.)
+check "the camera's frames are on their trigger edges, at most 2 % flagged ($matched matched, $unmatched not)" \
+    holds "$matched >= (${duration} - 4) * 10 && $unmatched * 50 <= $matched"
 first_move=$(node -e '
   const rows = require("fs").readFileSync(process.argv[1], "utf8").split("\n").filter(l => l && l[0] !== "#").map(l => l.split(" ").map(Number));
   const moved = rows.find(r => Math.hypot(r[1] - rows[0][1], r[2] - rows[0][2], r[3] - rows[0][3]) > 0.001);

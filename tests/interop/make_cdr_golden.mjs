@@ -11,8 +11,10 @@ const { MessageWriter } = requireTool("@foxglove/rosmsg2-serialization");
 const { parse } = requireTool("@foxglove/rosmsg");
 
 // Our own types: the .msg file of the recorder, with the standard Header definitions appended.
-const ownType = (file) => {
-  const text = readFileSync(new URL(`../../recorder/msg/${file}`, import.meta.url), "utf8") +
+// `nested`: [type name, file] of our own types the file uses.
+const ownType = (file, nested = []) => {
+  const read = (f) => readFileSync(new URL(`../../recorder/msg/${f}`, import.meta.url), "utf8");
+  const text = read(file) + nested.map(([name, f]) => "\n" + "=".repeat(80) + `\nMSG: ${name}\n` + read(f)).join("") +
     "\n" + "=".repeat(80) + "\nMSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n" +
     "=".repeat(80) + "\nMSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n";
   return parse(text, { ros2: true });
@@ -61,7 +63,24 @@ const golden = {
   frame_info: [ownType("FrameInfo.msg"), {
     header: { ...header, frame_id: "camera" },
     frame_id: 65001, device_time_ns: 123456789012n, first_packet_time_ns: 1700000000131456789n,
-    clock_offset_ns: 1699999876543210987n,
+    clock_offset_ns: 1699999876543210987n, trigger_matched: true, trigger_sequence: 4242,
+  }],
+  trigger_event: [ownType("TriggerEvent.msg"), {
+    header: { ...header, frame_id: "camera_trigger" },
+    line: "camera_trigger", edge: 1, sequence: 77, raw_time_ns: 1700000000100000000n, generated: true,
+  }],
+  sync_status: [ownType("SyncStatus.msg", [["livgm_msgs/ClockState", "ClockState.msg"]]), {
+    header: { ...header, frame_id: "sync" },
+    clocks: [
+      { name: "lidar/avia", valid: true, offset_ns: 1699999990123456789n, reference_device_ns: 9876543210n,
+        drift_ppm: 49.75, uncertainty_ns: 812.5, pairs: 250000n, outliers: 1n, resets: 0n },
+      { name: "gpio/gpiochip0", valid: false, offset_ns: 0n, reference_device_ns: 0n,
+        drift_ppm: 0, uncertainty_ns: -1, pairs: 0n, outliers: 0n, resets: 2n },
+    ],
+    realtime_priority: true, trigger_edges: 36000n, pps_edges: 1200n, nmea_sentences: 1199n, missed_edges: 3n,
+    last_lateness_ns: 41000n, max_lateness_ns: -7n, captured_edges: 35999n, frames_matched: 35990n,
+    frames_unmatched: 9n, ptp_enabled: true, ptp_reachable: true, ptp_port_state: "MASTER",
+    ptp_master_present: true, ptp_offset_ns: -250n, ptp_path_delay_ns: 2880n, last_error: "",
   }],
   imu: ["sensor_msgs/Imu", {
     header: { ...header, frame_id: "livox_imu" },

@@ -22,9 +22,14 @@ target_include_directories(livgm_recorder_tests PRIVATE recorder)
 
 livgm_unit_tests(livgm_drivers_tests
     SOURCES drivers/avia_pattern_test.cpp drivers/livox_command_channel_test.cpp drivers/livox_data_test.cpp
-            drivers/livox_protocol_test.cpp drivers/camera_frame_clock_test.cpp drivers/camera_usb_link_test.cpp
+            drivers/livox_protocol_test.cpp drivers/camera_pixel_format_test.cpp drivers/camera_usb_link_test.cpp
             drivers/sim_devices_test.cpp drivers/sim_world_sensors_test.cpp
-    LIBS livgm_drivers livgm_sim Eigen3::Eigen PkgConfig::LIBUSB)
+    LIBS livgm_drivers livgm_sync livgm_sim Eigen3::Eigen PkgConfig::LIBUSB)
+
+livgm_unit_tests(livgm_sync_tests
+    SOURCES sync/edge_generator_test.cpp sync/gpio_test.cpp sync/min_delay_clock_test.cpp
+            sync/ptp_state_test.cpp sync/trigger_matcher_test.cpp
+    LIBS livgm_sync util)
 
 livgm_unit_tests(livgm_sim_tests
     SOURCES sim/scene_test.cpp sim/trajectory_test.cpp
@@ -34,7 +39,7 @@ livgm_unit_tests(livgm_sim_tests
 # need the simulated Avia to generate its full 240 000 points/s, which sanitized builds cannot.
 livgm_unit_tests(livgm_livox_link_tests
     SOURCES ../integration/livox_link_test.cpp
-    LIBS livgm_drivers livgm_sim Eigen3::Eigen
+    LIBS livgm_drivers livgm_sync livgm_sim Eigen3::Eigen
     LABELS realtime)
 
 livgm_unit_tests(livgm_mapping_tests
@@ -50,10 +55,10 @@ target_include_directories(livgm_mapping_tests PRIVATE ${PROJECT_SOURCE_DIR}/tes
 # test, on GVCP port 3956: one at a time, and not beside hw/rigs/sim.yaml, whose simulated
 # camera serves the same port).
 add_executable(livgm_aravis_camera_tests ../integration/aravis_camera_test.cpp)
-target_link_libraries(livgm_aravis_camera_tests PRIVATE livgm_drivers PkgConfig::ARAVIS livgm_opencv GTest::gtest_main)
+target_link_libraries(livgm_aravis_camera_tests PRIVATE livgm_drivers livgm_sync PkgConfig::ARAVIS livgm_opencv GTest::gtest_main)
 gtest_discover_tests(livgm_aravis_camera_tests DISCOVERY_TIMEOUT 30
     PROPERTIES RESOURCE_LOCK sim_rig_ports LABELS realtime)
 add_executable(livgm_sim_gige_camera_tests ../integration/sim_gige_camera_test.cpp)
-target_link_libraries(livgm_sim_gige_camera_tests PRIVATE livgm_drivers livgm_sim PkgConfig::ARAVIS Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(livgm_sim_gige_camera_tests PRIVATE livgm_drivers livgm_sync livgm_sim PkgConfig::ARAVIS Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(livgm_sim_gige_camera_tests DISCOVERY_TIMEOUT 30
     PROPERTIES RESOURCE_LOCK sim_rig_ports LABELS realtime)

@@ -41,6 +41,53 @@ TEST(RigDescription, LoadsTheSimulatedRigOfTheReadme) {
     EXPECT_TRUE(rig->hasWorld);
 }
 
+TEST(RigDescription, TheSimulatedRigRunsTheSyncServiceOnAFakeChip) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    const auto& s = rig->sync;
+    EXPECT_TRUE(s.enabled);
+    EXPECT_EQ(s.gpioChip, "fake");
+    EXPECT_TRUE(s.cameraTrigger.enabled);
+    EXPECT_EQ(s.cameraTrigger.rateHz, 10u);
+    EXPECT_EQ(s.cameraTrigger.widthNs, 1'000'000);
+    EXPECT_TRUE(s.pps.enabled);
+    EXPECT_EQ(s.pps.widthNs, 100'000'000);
+    ASSERT_EQ(s.captures.size(), 1u);
+    EXPECT_EQ(s.captures[0].fakeSource, 17u);
+    EXPECT_EQ(s.realtimePriority, 80);
+}
+
+TEST(RigDescription, SyncSettingsAreChecked) {
+    const std::string base = std::string(kMinimalRig) + "sync:\n  gpio_chip: fake\n";
+    EXPECT_NE(errorOf(base + "  gprmc: {port: /dev/ttyUSB0}\n").find("add `pps:` too"), std::string::npos);
+    EXPECT_NE(errorOf(base + "  camera_trigger: {line: 3}\n  pps: {line: 3}\n").find("used twice"), std::string::npos);
+    EXPECT_NE(errorOf(base + "  camera_trigger: {line: 3, rate_hz: 5000}\n").find("rate_hz"), std::string::npos);
+    EXPECT_NE(errorOf(base + "  camera_trigger: {line: 3, rate_hz: 30, width_us: 40000}\n").find("shorter than its period"),
+              std::string::npos);
+    EXPECT_NE(errorOf(base + "  capture: [{name: x, line: 4, edges: sideways}]\n").find("rising"), std::string::npos);
+    EXPECT_NE(errorOf(base + "  pps: {line: 2, widht_ms: 100}\n").find("widht_ms"), std::string::npos);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  pps: {line: 2}\n").find("gpio_chip"), std::string::npos);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  gpio_chip: /dev/gpiochip0\n  capture: [{name: x, line: 4, fake_source: 1}]\n")
+                  .find("fake_source needs gpio_chip: fake"),
+              std::string::npos);
+}
+
+TEST(RigDescription, ACameraOnTheTriggerRunsAtTheTriggersRate) {
+    auto yaml = std::string(kMinimalRig) + R"(cameras:
+  - name: cam
+    driver: aravis
+    rate_hz: 20
+    width: 640
+    height: 512
+    intrinsics: [400, 400, 320, 256]
+    aravis: {trigger: line0, device: 127.0.0.1}
+sync:
+  gpio_chip: fake
+  camera_trigger: {line: 17, rate_hz: 10}
+)";
+    EXPECT_NE(errorOf(yaml).find("on line0 the trigger sets the frame rate"), std::string::npos);
+}
+
 TEST(RigDescription, LoadsTheSimulatedRigWithAnL515) {
     const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim_l515.yaml");
     ASSERT_TRUE(rig.isOk()) << rig.status().message();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "livgm/sync/min_delay_clock.hpp"
 #include "../../../drivers/livox/data_packet.hpp"
 #include "../../../drivers/livox/device_clock.hpp"
 #include "../../../drivers/livox/scan_assembler.hpp"
@@ -183,7 +184,7 @@ TEST(LivoxTime, TimestampTypesDecode) {
 }
 
 TEST(LivoxTime, PpsCounterWrapsOntoWholeSeconds) {
-    DeviceClock clock;
+    DeviceClock clock(std::make_shared<sync::MinDelayClock>());
     const int64_t second = 1'797'168'301'000'000'000;
     // Received 2 ms after measurement; the counter restarts at each PPS edge.
     auto t = clock.toRig(TimestampType::Pps, 999'000'000,
@@ -202,7 +203,7 @@ TEST(LivoxTime, PpsCounterWrapsOntoWholeSeconds) {
 }
 
 TEST(LivoxTime, NoSyncUsesTheLeastDelayedOffset) {
-    DeviceClock clock;
+    DeviceClock clock(std::make_shared<sync::MinDelayClock>());
     const int64_t base = 1'797'168'301'000'000'000;
     // Device time 10 s after power-up; transport delays 5 ms, then 1 ms, then 3 ms.
     clock.toRig(TimestampType::NoSync, 10'000'000'000,

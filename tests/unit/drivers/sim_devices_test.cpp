@@ -9,6 +9,7 @@
 #include "../../../drivers/sim/sim_lidar.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device_factory.hpp"
+#include "livgm/sync/clock_board.hpp"
 
 namespace livgm::drivers::sim {
 namespace {
@@ -179,7 +180,8 @@ TEST(SimCamera, DeliversTexturedBayerFramesWithCameraInfo) {
 TEST(DeviceFactory, BuildsEveryDeviceOfTheSimulatedRig) {
     const auto rig = core::loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
     ASSERT_TRUE(rig.isOk());
-    const auto devices = createDevices(rig.value());
+    sync::ClockBoard clocks;
+    const auto devices = createDevices(rig.value(), DeviceMode::Live, {}, nullptr, &clocks);
     ASSERT_TRUE(devices.isOk()) << devices.status().message();
     // The simulated Avia and camera come before their drivers, so they answer when the drivers
     // open them.

@@ -130,13 +130,59 @@ TEST(CdrGolden, FrameInfo) {
     info.header = header("camera");
     info.frameId = 65001, info.deviceTimeNs = 123456789012, info.firstPacketTimeNs = 1700000000131456789;
     info.clockOffsetNs = 1699999876543210987;
+    info.triggerMatched = true, info.triggerSequence = 4242;
     const auto bytes = encodeCdr(info);
     EXPECT_EQ(bytes, golden("frame_info"));
     const auto back = decodeFrameInfo(bytes);
     ASSERT_TRUE(back.has_value());
     EXPECT_EQ(back->frameId, 65001u);
     EXPECT_EQ(back->clockOffsetNs, 1699999876543210987);
-    EXPECT_FALSE(decodeFrameInfo(std::span(bytes).first(bytes.size() - 1)).has_value());
+    EXPECT_TRUE(back->triggerMatched);
+    EXPECT_EQ(back->triggerSequence, 4242u);
+    // A log written before the trigger fields existed still reads, without a match.
+    const auto old = decodeFrameInfo(std::span(bytes).first(bytes.size() - 8));
+    ASSERT_TRUE(old.has_value());
+    EXPECT_FALSE(old->triggerMatched);
+    EXPECT_FALSE(decodeFrameInfo(std::span(bytes).first(bytes.size() - 9)).has_value());
+}
+
+TEST(CdrGolden, TriggerEvent) {
+    core::TriggerEvent e;
+    e.header = header("camera_trigger");
+    e.line = "camera_trigger", e.edge = 1, e.sequence = 77, e.rawTimeNs = 1700000000100000000, e.generated = true;
+    const auto bytes = encodeCdr(e);
+    EXPECT_EQ(bytes, golden("trigger_event"));
+    const auto back = decodeTriggerEvent(bytes);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->line, "camera_trigger");
+    EXPECT_EQ(back->sequence, 77u);
+    EXPECT_EQ(back->rawTimeNs, 1700000000100000000);
+    EXPECT_TRUE(back->generated);
+    for (size_t n = 0; n < bytes.size(); n += 5) EXPECT_FALSE(decodeTriggerEvent(std::span(bytes).first(n))) << n;
+}
+
+TEST(CdrGolden, SyncStatus) {
+    core::SyncStatus s;
+    s.header = header("sync");
+    s.clocks.push_back({"lidar/avia", true, 1699999990123456789, 9876543210, 49.75, 812.5, 250000, 1, 0});
+    s.clocks.push_back({"gpio/gpiochip0", false, 0, 0, 0, -1, 0, 0, 2});
+    s.realtimePriority = true, s.triggerEdges = 36000, s.ppsEdges = 1200, s.nmeaSentences = 1199, s.missedEdges = 3;
+    s.lastLatenessNs = 41000, s.maxLatenessNs = -7, s.capturedEdges = 35999;
+    s.framesMatched = 35990, s.framesUnmatched = 9;
+    s.ptpEnabled = true, s.ptpReachable = true, s.ptpPortState = "MASTER", s.ptpMasterPresent = true;
+    s.ptpOffsetNs = -250, s.ptpPathDelayNs = 2880;
+    const auto bytes = encodeCdr(s);
+    EXPECT_EQ(bytes, golden("sync_status"));
+    const auto back = decodeSyncStatus(bytes);
+    ASSERT_TRUE(back.has_value());
+    ASSERT_EQ(back->clocks.size(), 2u);
+    EXPECT_EQ(back->clocks[0].name, "lidar/avia");
+    EXPECT_EQ(back->clocks[0].driftPpm, 49.75);
+    EXPECT_EQ(back->clocks[1].uncertaintyNs, -1);
+    EXPECT_EQ(back->framesUnmatched, 9u);
+    EXPECT_EQ(back->ptpPortState, "MASTER");
+    EXPECT_EQ(back->ptpPathDelayNs, 2880);
+    for (size_t n = 0; n < bytes.size(); n += 7) EXPECT_FALSE(decodeSyncStatus(std::span(bytes).first(n))) << n;
 }
 
 TEST(CdrGolden, ScanInfo) {

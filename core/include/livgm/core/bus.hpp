@@ -33,7 +33,9 @@ class Bus {
   public:
     // `name` identifies the consumer in drop reports ("recorder", "lio"). The queue holds at
     // most `capacity` messages and, when maxBytes > 0, at most that many payload bytes.
-    std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity, size_t maxBytes = 0);
+    // `topics`: only these (empty: every topic).
+    std::shared_ptr<MessageQueue> subscribe(std::string name, size_t capacity, size_t maxBytes = 0,
+                                            std::vector<std::string> topics = {});
 
     // Hands the message to every subscriber's queue; full queues count a drop.
     void publish(const Message& message);
@@ -52,6 +54,7 @@ class Bus {
     struct Subscriber {
         std::string name;
         std::shared_ptr<MessageQueue> queue;
+        std::vector<std::string> topics;
         std::map<std::string, uint64_t> droppedByTopic;
     };
     mutable std::mutex mutex_;

@@ -148,6 +148,9 @@ struct FrameInfo {
     int64_t deviceTimeNs = 0;     // the camera's own timestamp
     int64_t firstPacketTimeNs = 0;  // when the host had its first packet (rig time)
     int64_t clockOffsetNs = 0;    // what the clock model added to the device time
+    // On the hardware trigger: whether the stamp is the edge's that exposed it, and which edge.
+    bool triggerMatched = false;
+    uint32_t triggerSequence = 0;
 };
 
 // How one scan was assembled: published beside each scan with the same stamp.
@@ -158,12 +161,65 @@ struct ScanInfo {
     uint32_t lostPackets = 0;  // packets missing inside or just before this scan
 };
 
+// One edge of a sync line (/sync/trigger): an edge the sync service generated (the camera
+// trigger, the PPS) with the time it was measured at, or one it captured on an input line.
+struct TriggerEvent {
+    Header header;           // stamp: the edge in rig time
+    std::string line;        // the rig file's name for the line: camera_trigger, pps, exposure, ...
+    uint8_t edge = 1;        // 1 rising, 2 falling
+    uint32_t sequence = 0;   // per line and edge kind, from 1 at the service's start
+    int64_t rawTimeNs = 0;   // in the line's own clock: the kernel's event clock for a captured
+                             // edge, the planned rig time for a generated one
+    bool generated = false;
+};
+
+// One device clock's model as the sync service has it (core/clock_model.hpp).
+struct ClockState {
+    std::string name;
+    bool valid = false;
+    int64_t offsetNs = 0;
+    int64_t referenceDeviceNs = 0;
+    double driftPpm = 0;
+    double uncertaintyNs = 0;  // -1 while fewer than three windows
+    uint64_t pairs = 0;
+    uint64_t outliers = 0;
+    uint64_t resets = 0;
+};
+
+// The sync service's state (/sync/status), about once a second.
+struct SyncStatus {
+    Header header;
+    std::vector<ClockState> clocks;
+    // Generated edges: how many, how late against their schedule, and whether the generator
+    // runs at real-time priority (SCHED_FIFO).
+    bool realtimePriority = false;
+    uint64_t triggerEdges = 0;
+    uint64_t ppsEdges = 0;
+    uint64_t nmeaSentences = 0;
+    uint64_t missedEdges = 0;    // edges whose time had passed when the generator woke
+    int64_t lastLatenessNs = 0;
+    int64_t maxLatenessNs = 0;
+    uint64_t capturedEdges = 0;
+    // Camera frames against trigger edges.
+    uint64_t framesMatched = 0;
+    uint64_t framesUnmatched = 0;
+    // PTP (linuxptp's ptp4l, through its management socket).
+    bool ptpEnabled = false;
+    bool ptpReachable = false;   // ptp4l answered
+    std::string ptpPortState;    // MASTER, SLAVE, LISTENING, UNCALIBRATED, FAULTY, ...
+    bool ptpMasterPresent = false;
+    int64_t ptpOffsetNs = 0;     // offsetFromMaster
+    int64_t ptpPathDelayNs = 0;  // meanPathDelay
+    std::string lastError;
+};
+
 // What the bus carries: a topic and one immutable, shared payload.
 using Payload = std::variant<std::shared_ptr<const PointCloud>, std::shared_ptr<const Imu>,
                              std::shared_ptr<const Image>, std::shared_ptr<const CompressedImage>,
                              std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>,
                              std::shared_ptr<const ScanInfo>, std::shared_ptr<const CameraStatus>,
-                             std::shared_ptr<const FrameInfo>>;
+                             std::shared_ptr<const FrameInfo>, std::shared_ptr<const TriggerEvent>,
+                             std::shared_ptr<const SyncStatus>>;
 
 struct Message {
     std::string topic;

@@ -10,6 +10,7 @@
 
 #include "livgm/core/stamp.hpp"
 #include "livgm/core/status.hpp"
+#include "livgm/core/sync_description.hpp"
 
 namespace livgm::core {
 
@@ -150,6 +151,7 @@ struct RigDescription {
     std::vector<CameraDescription> cameras;
     bool hasWorld = false;
     WorldDescription world;
+    SyncDescription sync;  // enabled when the rig file has `sync:`
 };
 
 // Reads and validates a rig file. The error says which file, line and key, and what is

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "livgm/core/clock_model.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/core/status.hpp"
 #include "livgm/drivers/device.hpp"
@@ -24,8 +25,11 @@ enum class DeviceMode { Live, Offline };
 // `worldOrigin`: the rig time at which the simulated world's trajectory starts; without it the
 // rig stands at the walk's first pose until the caller, given the world in `world`, calls
 // World::beginWalkAt() (a live recording does once every device streams).
+// `clocks`: where the real drivers get the models of their device clocks and the camera its
+// trigger matcher (the sync service); a live rig with a Livox or Aravis device needs it.
 core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
     const core::RigDescription& rig, DeviceMode mode = DeviceMode::Live,
-    std::optional<core::Stamp> worldOrigin = {}, std::shared_ptr<const sim::World>* world = nullptr);
+    std::optional<core::Stamp> worldOrigin = {}, std::shared_ptr<const sim::World>* world = nullptr,
+    core::ClockProvider* clocks = nullptr);
 
 }  // namespace livgm::drivers

@@ -25,6 +25,9 @@ struct SimulatedAviaSpec {
     std::chrono::milliseconds hostTimeout{5000};
     core::Extrinsic extrinsic;
     double rangeNoiseM = 0.02;
+    // time_sync pps: count from the sync service's PPS edges (/sync/trigger) instead of
+    // assuming one on every whole second.
+    bool ppsFromSync = false;
 };
 
 class SimulatedAvia : public Device {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "livgm/recorder/mcap_reader.hpp"
+#include "livgm/recorder/sync_health.hpp"
 
 namespace livgm::recorder {
 
@@ -50,10 +51,7 @@ struct DeviceHealth {
     uint64_t malformedDatagrams = 0;
     uint64_t strangerDatagrams = 0;
     uint8_t timeSyncSource = 0;
-    struct Event {
-        int64_t stampNs;
-        std::string what;
-    };
+    using Event = LogEvent;
     std::vector<Event> events;
 };
 
@@ -62,6 +60,7 @@ struct LogSummary {
     ScanReport scan;
     std::vector<TopicSummary> topics;   // in channel order
     std::vector<DeviceHealth> devices;  // one per status topic
+    SyncHealth sync;
     // Set when the file's Statistics disagree with what was read (a writer bug or damage).
     std::string statisticsMismatch;
     // What the recorder dropped before writing (queue full, disk too slow), from the "drops"
