@@ -31,7 +31,7 @@ std::string syncStatusLine(const core::SyncStatus& s) {
 }
 
 std::string syncStatusJson(const core::SyncStatus& s) {
-    core::JsonWriter j;
+    core::JsonWriter j(/*oneLine=*/true);
     j.beginObject();
     j.field("stamp_ns", s.header.stamp.nanoseconds());
     j.field("realtime_priority", s.realtimePriority);
@@ -56,17 +56,7 @@ std::string syncStatusJson(const core::SyncStatus& s) {
     j.endArray();
     j.field("last_error", s.lastError);
     j.endObject();
-    std::string out = j.str();
-    // One object per line.
-    std::string compact;
-    bool inString = false;
-    for (size_t i = 0; i < out.size(); ++i) {
-        const char c = out[i];
-        if (c == '"' && (i == 0 || out[i - 1] != '\\')) inString = !inString;
-        if (!inString && (c == '\n' || (c == ' ' && (i == 0 || out[i - 1] == ' ' || out[i - 1] == '\n')))) continue;
-        compact += c;
-    }
-    return compact;
+    return j.str();
 }
 
 }  // namespace livgm::apps

@@ -14,6 +14,7 @@ void JsonWriter::beforeValue() {
     if (empty_.empty()) return;
     if (!empty_.back()) out_ += ',';
     empty_.back() = false;
+    if (oneLine_) return;
     out_ += '\n';
     out_.append(2 * empty_.size(), ' ');
 }
@@ -27,12 +28,12 @@ void JsonWriter::open(char bracket) {
 void JsonWriter::close(char bracket) {
     const bool wasEmpty = empty_.back();
     empty_.pop_back();
-    if (!wasEmpty) {
+    if (!wasEmpty && !oneLine_) {
         out_ += '\n';
         out_.append(2 * empty_.size(), ' ');
     }
     out_ += bracket;
-    if (empty_.empty()) out_ += '\n';
+    if (empty_.empty() && !oneLine_) out_ += '\n';
 }
 
 JsonWriter& JsonWriter::beginObject() { return open('{'), *this; }

@@ -22,4 +22,11 @@ TEST(JsonWriter, EscapesStringsAndNullsNonFiniteNumbers) {
     EXPECT_EQ(j.str(), "[\n  \"q\\\"b\\\\n\\n\\u0001\",\n  null\n]\n");
 }
 
+TEST(JsonWriter, OneLineForJsonLines) {
+    JsonWriter j(/*oneLine=*/true);
+    j.beginObject().field("a", 1).key("b").beginArray().value("x \\").value(true).endArray();
+    j.key("c").beginObject().endObject().endObject();
+    EXPECT_EQ(j.str(), "{\"a\": 1,\"b\": [\"x \\\\\",true],\"c\": {}}");
+}
+
 }  // namespace livgm::core

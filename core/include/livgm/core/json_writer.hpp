@@ -11,6 +11,9 @@ namespace livgm::core {
 
 class JsonWriter {
   public:
+    // `oneLine`: no line breaks or indentation, and none at the end (JSON Lines output).
+    explicit JsonWriter(bool oneLine = false) : oneLine_(oneLine) {}
+
     JsonWriter& beginObject();
     JsonWriter& endObject();
     JsonWriter& beginArray();
@@ -42,6 +45,7 @@ class JsonWriter {
     std::string out_;
     std::vector<bool> empty_;  // per open container: nothing written yet
     bool afterKey_ = false;
+    bool oneLine_ = false;
 };
 
 }  // namespace livgm::core

@@ -45,7 +45,6 @@ class TriggerMatcher : public core::ExposureMatcher {
     void cameraRestarted() override;
 
     MatcherCounters counters() const;
-    const std::string& line() const { return line_; }
 
   private:
     struct HeldEdge {
