@@ -21,6 +21,7 @@ add_library(livgm_drivers STATIC
     livox/scan_assembler.cpp
     livox/status_word.cpp
     net/udp_socket.cpp
+    sim/avia_firmware.cpp
     sim/avia_scan_model.cpp
     sim/sim_avia.cpp
     sim/sim_camera.cpp

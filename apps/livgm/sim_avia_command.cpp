@@ -108,6 +108,20 @@ Command addSimAviaCommand(CLI::App& app) {
         ->capture_default_str();
     app.add_flag("--allow-non-loopback", spec.allowNonLoopback,
                  "Allow sending outside 127.0.0.0/8 (only on a network you own)");
+    app.footer(
+        "Commands (Livox SDK 1, set/id), each answered with the Avia's reply layout:\n" +
+        drivers::simulatedAviaCommandTable() +
+        "  Any other set or id, a wrong payload length or a bad value: a failure reply, counted.\n"
+        "  Device messages: broadcast (0/0x00) once a second while no host is connected;\n"
+        "  Push Abnormal Status (0/0x07) on a change to a warning or an error, then at 10 Hz.\n"
+        "\n"
+        "Faults:\n"
+        "  SIGUSR1  toggles the error state (work state 4, motor and system errors in the status word)\n"
+        "  SIGUSR2  toggles the loss of its time-sync source (status word abnormal, stamps since power-up)\n"
+        "  A host that stops sending heartbeats is dropped after 5 s; the device broadcasts again.\n"
+        "  The reboot command (0/0x0A) drops the host, goes silent for 1 s, and comes back on the IP\n"
+        "  last set with 0/0x08, through the initialising state.\n"
+        "  Counters at exit: commands refused, of bad length, unsupported, unknown; pushes; reboots.");
     return [a] { return runSimAvia(*a); };
 }
 

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "commands.hpp"
 
+#include "little_endian.hpp"
+
 #include <cstring>
 
 namespace livgm::drivers::livox {
 namespace {
 
-void putU16(std::vector<uint8_t>& out, uint16_t v) {
-    out.push_back(static_cast<uint8_t>(v));
-    out.push_back(static_cast<uint8_t>(v >> 8));
-}
-uint16_t getU16(std::span<const uint8_t> b, size_t at) { return static_cast<uint16_t>(b[at] | (b[at + 1] << 8)); }
+void putU16(std::vector<uint8_t>& out, uint16_t v) { appendLittleEndian(out, v); }
+uint16_t getU16(std::span<const uint8_t> b, size_t at) { return readLittleEndian<uint16_t>(b.data() + at); }
 
 }  // namespace
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "data_packet.hpp"
 
+#include "little_endian.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <ctime>
@@ -9,11 +11,7 @@ namespace livgm::drivers::livox {
 namespace {
 
 template <typename T>
-T read(const uint8_t* p) {
-    T v;
-    std::memcpy(&v, p, sizeof(T));  // the wire and the host are both little-endian
-    return v;
-}
+T read(const uint8_t* p) { return readLittleEndian<T>(p); }
 
 constexpr float kMm = 0.001f;
 constexpr double kCentiDegree = M_PI / 18000.0;
@@ -116,16 +114,22 @@ bool deviceTimeNs(const PacketHeader& h, int64_t& ns) {
         ns = static_cast<int64_t>(read<uint64_t>(h.timestamp.data()));
         return ns >= 0;
     }
-    const auto& t = h.timestamp;
+    const auto utc = decodeUtcTime(h.timestamp);
+    if (!utc) return false;
+    ns = *utc;
+    return true;
+}
+
+std::optional<int64_t> decodeUtcTime(std::span<const uint8_t, 8> t) {
     const uint32_t micros = read<uint32_t>(&t[4]);
-    if (t[1] < 1 || t[1] > 12 || t[2] < 1 || t[2] > 31 || t[3] > 23 || micros >= 3'600'000'000u) return false;
+    if (t[1] < 1 || t[1] > 12 || t[2] < 1 || t[2] > 31 || t[3] > 23 || micros >= 3'600'000'000u)
+        return std::nullopt;
     tm utc{};
     utc.tm_year = 100 + t[0];
     utc.tm_mon = t[1] - 1;
     utc.tm_mday = t[2];
     utc.tm_hour = t[3];
-    ns = static_cast<int64_t>(timegm(&utc)) * 1'000'000'000 + static_cast<int64_t>(micros) * 1000;
-    return true;
+    return static_cast<int64_t>(timegm(&utc)) * 1'000'000'000 + static_cast<int64_t>(micros) * 1000;
 }
 
 void encodePacketHeader(const PacketHeader& h, std::vector<uint8_t>& out) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -66,6 +67,10 @@ PacketError parseDataPacket(std::span<const uint8_t> datagram, PacketHeader& hea
 // The packet's raw timestamp as nanoseconds on the device's time scale: since power-up (0),
 // PTP time (1), UTC (3) or since the last PPS edge (4). False for a malformed UTC stamp.
 bool deviceTimeNs(const PacketHeader& header, int64_t& ns);
+
+// The 8-byte UTC layout (year − 2000, month, day, hour, u32 µs into the hour) of GPS-type
+// stamps and of the update-UTC command, as ns since 1970. Empty when a field is out of range.
+std::optional<int64_t> decodeUtcTime(std::span<const uint8_t, 8> raw);
 
 // Writers, for the simulated Avia and for tests.
 void encodePacketHeader(const PacketHeader& header, std::vector<uint8_t>& out);

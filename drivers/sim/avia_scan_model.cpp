@@ -36,6 +36,18 @@ Eigen::Vector3d aviaRosette(uint64_t n, int& laser) {
     return aviaDirection(static_cast<double>(n) / kAviaPattern.shotsPerSecond, laser);
 }
 
+Eigen::Vector3d aviaRepetitiveLine(uint64_t n, int& laser) {
+    laser = static_cast<int>(n % 6);
+    const double t = static_cast<double>(n) / kAviaPattern.shotsPerSecond;
+    constexpr double kHalfWidthDeg = 70.4 / 2, kHalfHeightDeg = 4.5 / 2;
+    constexpr double kLaneDeg = 2 * kHalfHeightDeg / 6;  // each laser keeps to its own lane
+    const double azimuth = kHalfWidthDeg * std::sin(2 * M_PI * 10 * t) * M_PI / 180;
+    const double elevation = (-kHalfHeightDeg + kLaneDeg * (laser + 0.5) +
+                              kLaneDeg / 2 * std::sin(2 * M_PI * 190 * t)) * M_PI / 180;
+    return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+            std::sin(elevation)};
+}
+
 Eigen::Vector3d spinning128(uint64_t n, int& beam) {
     beam = static_cast<int>(n % kSpinningBeams);
     const auto column = static_cast<double>((n / kSpinningBeams) % kSpinningColumns);
@@ -54,6 +66,8 @@ ScanModel::ScanModel(ScanPattern pattern, std::shared_ptr<const World> world,
       maxRangeM_(maxRangeM),
       rangeNoiseM_(rangeNoiseM),
       noise_(seed) {}
+
+void ScanModel::setPattern(ScanPattern pattern) { pattern_ = pattern; }
 
 std::optional<Shot> ScanModel::measure(uint64_t n, core::Stamp t) {
     // Each shot sees the world from where the rig is at that shot's own time.

@@ -39,6 +39,10 @@ extern const AviaPatternFacts kAviaPattern;
 // Direction of the beam of `laser` at time `t` seconds after the prisms' zero phase.
 Eigen::Vector3d aviaDirection(double t, int laser);
 Eigen::Vector3d aviaRosette(uint64_t n, int& laser);
+// The Avia's other scan pattern (configuration key 2 = 1), a repetitive line over 70.4° × 4.5°:
+// Livox publishes only that field of view; the sweep below is ours. The beams sweep the width
+// at 10 Hz and dither vertically at 190 Hz, so the pattern repeats exactly every 0.1 s.
+Eigen::Vector3d aviaRepetitiveLine(uint64_t n, int& laser);
 
 // An OS1-128-like spinner: 128 beams over +22.5°..−22.5°, 1024 columns per turn, the beams of
 // a column fired together; shot n is beam n mod 128 of column n / 128. (The real sensor
@@ -56,6 +60,8 @@ class ScanModel {
 
     // Shot `n`, measured at rig time `t`; empty when the beam returns nothing.
     std::optional<Shot> measure(uint64_t n, core::Stamp t);
+    // The device switched its scan pattern (the Avia's configuration key 2).
+    void setPattern(ScanPattern pattern);
 
     const World& world() const { return *world_; }
 

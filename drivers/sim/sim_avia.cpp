@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "../livox/control_frame.hpp"
+#include "../livox/little_endian.hpp"
 #include "../livox/status_word.hpp"
 
 namespace livgm::drivers::sim {
@@ -31,12 +32,26 @@ uint8_t pointDataType(uint8_t returnMode, bool spherical) {
     return static_cast<uint8_t>(base + (spherical ? 1 : 0));
 }
 
-template <typename T>
-void put(std::vector<uint8_t>& out, T v) {
-    uint8_t bytes[sizeof(T)];
-    std::memcpy(bytes, &v, sizeof(T));
-    out.insert(out.end(), bytes, bytes + sizeof(T));
+AviaStoredSettings factorySettings(uint32_t ip) {
+    AviaStoredSettings s;
+    s.ip = {static_cast<uint8_t>(ip >> 24), static_cast<uint8_t>(ip >> 16),
+            static_cast<uint8_t>(ip >> 8), static_cast<uint8_t>(ip)};
+    s.gateway = {s.ip[0], s.ip[1], s.ip[2], 1};
+    return s;
 }
+
+uint32_t toAddress(const std::array<uint8_t, 4>& ip) {
+    return uint32_t{ip[0]} << 24 | uint32_t{ip[1]} << 16 | uint32_t{ip[2]} << 8 | ip[3];
+}
+
+// A warning or an error anywhere in the status word (§7): what the device pushes about.
+bool abnormal(uint32_t word) {
+    const StatusWord w = StatusWord::decode(word);
+    return w.system != 0 || w.temperature != 0 || w.voltage != 0 || w.motor != 0 || w.dirty != 0 ||
+           w.firmwareError || w.fanWarning || w.endOfLife;
+}
+
+constexpr auto kAbnormalPushPeriod = std::chrono::milliseconds(100);  // the SDK's "10 Hz"
 
 }  // namespace
 
@@ -44,9 +59,11 @@ SimAvia::SimAvia(SimAviaOptions options, std::shared_ptr<const World> world)
     : options_(std::move(options)),
       model_(aviaRosette, world, options_.extrinsic, 190, options_.rangeNoiseM,
              world->seed() * 31 + 5),
+      boundIp_(options_.ip),
       // The device's free-running clock started "powering up" an arbitrary while ago.
       powerOn_(core::rigNow() - std::chrono::seconds(1234)),
-      returnMode_(static_cast<uint8_t>(options_.returnMode)) {}
+      firmware_(factorySettings(options_.ip),
+                AviaSessionSettings{static_cast<uint8_t>(options_.returnMode)}, options_.initSeconds) {}
 
 SimAvia::~SimAvia() { (void)stop(); }
 
@@ -90,17 +107,9 @@ Status SimAvia::stop() {
     return Status::ok();
 }
 
-WorkState SimAvia::workState() const {
-    if (errorState_) return WorkState::Error;
-    std::lock_guard lock(mutex_);
-    const auto sinceConnect = std::chrono::steady_clock::now() - connectedAt_;
-    return sinceConnect < std::chrono::duration<double>(options_.initSeconds)
-               ? WorkState::Initialising
-               : WorkState::Normal;
-}
-
 uint32_t SimAvia::statusWord() const {
     StatusWord s;
+    const bool pps = ppsEdgeFor(core::rigNow()).has_value();
     switch (options_.timeSync) {
         case TimestampType::Ptp:
             s.ptpOk = true, s.timeSync = TimeSyncSource::Ptp;
@@ -110,12 +119,15 @@ uint32_t SimAvia::statusWord() const {
             break;
         case TimestampType::Pps:
             s.ppsOk = true, s.timeSync = TimeSyncSource::Pps;
-            if (options_.ppsFromSync && !ppsEdgeFor(core::rigNow())) {
-                s.ppsOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
-            }
+            if (!pps) s.ppsOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
             break;
         default:
             break;
+    }
+    {
+        // PPS and a UTC command make GPS-type time (livox-sdk1-protocol.md §8).
+        std::lock_guard lock(utcMutex_);
+        if (utc_ && pps && options_.timeSync == TimestampType::Pps) s.timeSync = TimeSyncSource::Gps;
     }
     if (timeSyncLost_)
         s.ppsOk = s.ptpOk = false, s.timeSync = TimeSyncSource::Abnormal, s.system = 1;
@@ -133,86 +145,130 @@ void SimAvia::sendAck(const ControlFrame& request, std::vector<uint8_t> payload,
 void SimAvia::handleCommand(const ControlFrame& f, const net::Endpoint& from) {
     ++commands_;
     const auto now = std::chrono::steady_clock::now();
-    const bool general = f.commandSet == 0;
-    if (general && f.commandId == general::kHandshake) {
-        // Accepted whatever its frame type: the vendor SDK sends it as an ACK.
-        const auto h = decodeHandshake(f.payload);
-        const uint32_t hostIp = h ? (uint32_t{h->hostIp[0]} << 24 | uint32_t{h->hostIp[1]} << 16 |
-                                     uint32_t{h->hostIp[2]} << 8 | h->hostIp[3])
-                                  : 0;
-        if (!h || !mayReach(hostIp)) return sendAck(f, {1}, from);
-        {
-            std::lock_guard lock(mutex_);
-            hostData_ = {hostIp, h->dataPort};
-            hostImu_ = {hostIp, h->imuPort};
-            hostCommand_ = from;
-            connectedAt_ = lastHeartbeat_ = now;
-        }
-        connected_ = true;
-        return sendAck(f, {0}, from);
-    }
+    const bool handshake = f.commandSet == 0 && f.commandId == general::kHandshake;
+    CommandOutcome outcome;
     {
         std::lock_guard lock(mutex_);
-        if (!connected_ || !(from == hostCommand_)) return;  // a device serves only its host
-        lastHeartbeat_ = now;                                // any command keeps the session alive
-    }
-    if (f.type != FrameType::Command) return;
-    if (general) {
-        switch (f.commandId) {
-            case general::kDeviceInfo:
-                return sendAck(f, {0, 3, 8, 0, 0}, from);  // firmware 03.08.00.00
-            case general::kHeartbeat: {
-                const WorkState s = workState();
-                const auto elapsed = std::chrono::duration<double>(now - connectedAt_).count();
-                const uint32_t progress = static_cast<uint32_t>(
-                    std::min(99.0, 100 * elapsed / std::max(options_.initSeconds, 1e-3)));
-                std::vector<uint8_t> p = {0, static_cast<uint8_t>(s), 0};
-                put<uint32_t>(p, s == WorkState::Initialising ? progress : statusWord());
-                return sendAck(f, p, from);
-            }
-            case general::kSampling: {
-                const bool on = !f.payload.empty() && f.payload[0] == 1;
-                if (on && workState() != WorkState::Normal) return sendAck(f, {1}, from);
-                sampling_ = on;
-                return sendAck(f, {0}, from);
-            }
-            case general::kCoordinateSystem: {
-                std::lock_guard lock(mutex_);
-                spherical_ = !f.payload.empty() && f.payload[0] == 1;
-                break;
-            }
-            case general::kDisconnect:
-                sampling_ = false;
-                connected_ = false;
-                break;
-            case general::kWriteConfig:
-                return sendAck(f, {0, 0, 0, 0}, from);
-            default:
-                break;
+        if (!handshake) {
+            if (!connected_ || !(from == hostCommand_)) return;  // a device serves only its host
+            lastHeartbeat_ = now;  // any command keeps the session alive
+            // The handshake is accepted whatever its frame type (the vendor SDK sends it as an
+            // ACK); anything else that is not a request gets no answer.
+            if (f.type != FrameType::Command) return void(++ignored_);
         }
-        return sendAck(f, {0}, from);
+        outcome = firmware_.handle(f, {now, statusWord(), errorState_.load()});
+        if (outcome.effect == CommandEffect::Connect) {
+            const auto& ip = outcome.handshake.hostIp;
+            const uint32_t hostIp = toAddress(ip);
+            if (!mayReach(hostIp)) {
+                outcome.ack = {1}, outcome.verdict = CommandVerdict::Refused;
+            } else {
+                hostData_ = {hostIp, outcome.handshake.dataPort};
+                hostImu_ = {hostIp, outcome.handshake.imuPort};
+                hostCommand_ = from;
+                lastHeartbeat_ = now;
+                connected_ = true;
+            }
+        }
     }
-    if (f.commandSet == 1) {
+    switch (outcome.verdict) {
+        case CommandVerdict::Done: break;
+        case CommandVerdict::Refused: ++refused_; break;
+        case CommandVerdict::BadLength: ++badLength_; break;
+        case CommandVerdict::Unsupported: ++unsupported_; break;
+        case CommandVerdict::Unknown: ++unknown_; break;
+    }
+    // The device has acted on a request by the time its ACK leaves.
+    if (outcome.verdict == CommandVerdict::Done) apply(outcome);
+    sendAck(f, outcome.ack, from);
+}
+
+void SimAvia::apply(const CommandOutcome& outcome) {
+    switch (outcome.effect) {
+        case CommandEffect::StartSampling: sampling_ = true; break;
+        case CommandEffect::StopSampling: sampling_ = false; break;
+        case CommandEffect::Disconnect:
+            sampling_ = false;
+            connected_ = false;
+            break;
+        case CommandEffect::Reboot: {
+            std::lock_guard lock(mutex_);
+            rebootAt_ = std::chrono::steady_clock::now() + outcome.rebootDelay;
+            break;
+        }
+        case CommandEffect::UtcSync: {
+            // The UTC names the PPS edge before the command (the vendor sends it 20–200 ms
+            // after the edge). Without a PPS input the device has nothing to hang it on.
+            takePpsEdges();
+            const auto edge = ppsEdgeFor(core::rigNow());
+            std::lock_guard lock(utcMutex_);
+            if (edge) utc_ = UtcLatch{outcome.utcNs, *edge};
+            break;
+        }
+        default: break;
+    }
+}
+
+void SimAvia::reboot() {
+    spdlog::info("{}: rebooting", name());
+    ++reboots_;
+    connected_ = false;
+    sampling_ = false;
+    {
+        std::lock_guard lock(utcMutex_);
+        utc_.reset();
+    }
+    std::lock_guard lock(mutex_);
+    rebootAt_.reset();
+    firmware_.powerUp();
+    silentUntil_ = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(options_.bootSeconds));
+    // A static IP set since the last boot takes effect now.
+    const uint32_t stored = toAddress(firmware_.stored().ip);
+    if (firmware_.stored().ipMode != 1 || stored == boundIp_) return;
+    if (!mayReach(stored)) {
+        spdlog::warn("{}: stays on {}: the simulator does not bind {} without --allow-non-loopback",
+                     name(), net::formatIpv4(boundIp_), net::formatIpv4(stored));
+        return;
+    }
+    auto command = net::UdpSocket::bind({stored, kDeviceCommandPort});
+    auto data = net::UdpSocket::bind({stored, 0});
+    if (!command.isOk() || !data.isOk()) {
+        spdlog::warn("{}: stays on {}: {}", name(), net::formatIpv4(boundIp_),
+                     (!command.isOk() ? command.status() : data.status()).message());
+        return;
+    }
+    std::lock_guard sockets(socketMutex_);
+    commandSocket_ = std::move(command).value();
+    dataSocket_ = std::move(data).value();
+    boundIp_ = stored;
+    spdlog::info("{}: now at {}", name(), net::formatIpv4(stored));
+}
+
+void SimAvia::pushAbnormalStatus(std::chrono::steady_clock::time_point now) {
+    // The vendor SDK's only device message listener; its header calls the push a 10 Hz
+    // message. When the device sends it is not published: here on the change to a warning or
+    // an error, then every 100 ms while it lasts, and once more on the way back to normal.
+    net::Endpoint to;
+    {
         std::lock_guard lock(mutex_);
-        switch (f.commandId) {
-            case lidar::kSetReturnMode:
-                if (f.payload.empty() || f.payload[0] > 3) return sendAck(f, {1}, from);
-                returnMode_ = f.payload[0];
-                return sendAck(f, {0}, from);
-            case lidar::kGetReturnMode:
-                return sendAck(f, {0, returnMode_}, from);
-            case lidar::kSetImuRate:
-                imuOn_ = !f.payload.empty() && f.payload[0] == 1;
-                return sendAck(f, {0}, from);
-            case lidar::kGetImuRate:
-                return sendAck(f, {0, static_cast<uint8_t>(imuOn_)}, from);
-            case lidar::kReadExtrinsic:
-                return sendAck(f, std::vector<uint8_t>(25, 0), from);
-            default:
-                return sendAck(f, {0}, from);
-        }
+        to = hostCommand_;
     }
-    sendAck(f, {1}, from);  // an unknown command set
+    const uint32_t word = statusWord();
+    const bool changed = word != lastPushedWord_;
+    if (!abnormal(word) && !(changed && abnormal(lastPushedWord_))) {
+        lastPushedWord_ = word;
+        return;
+    }
+    if (!changed && now < nextPush_) return;
+    std::vector<uint8_t> payload;
+    appendLittleEndian<uint32_t>(payload, word);
+    const ControlFrame push{FrameType::Message, pushSequence_++, 0, general::kAbnormalStatus, payload};
+    (void)commandSocket_.sendTo(to, encodeFrame(push));
+    ++abnormalPushes_;
+    lastPushedWord_ = word;
+    nextPush_ = now + kAbnormalPushPeriod;
 }
 
 void SimAvia::controlLoop() {
@@ -220,15 +276,20 @@ void SimAvia::controlLoop() {
     auto nextBroadcast = std::chrono::steady_clock::now();
     while (!stop_) {
         const auto now = std::chrono::steady_clock::now();
-        if (connected_) {
+        bool rebootDue = false, silent = false;
+        {
             std::lock_guard lock(mutex_);
-            if (now - lastHeartbeat_ > options_.hostTimeout) {
+            if (connected_ && now - lastHeartbeat_ > options_.hostTimeout) {
                 // The host went quiet: drop it and announce ourselves again.
                 connected_ = false;
                 sampling_ = false;
             }
+            rebootDue = rebootAt_ && now >= *rebootAt_;
+            silent = now < silentUntil_;
         }
-        if (!connected_ && now >= nextBroadcast) {
+        if (rebootDue) reboot();
+        if (connected_) pushAbnormalStatus(now);
+        if (!connected_ && !silent && now >= nextBroadcast) {
             nextBroadcast = now + kBroadcastPeriod;
             const ControlFrame b{FrameType::Message, broadcastSequence_++, 0, general::kBroadcast,
                                  encodeBroadcast({options_.broadcastCode, kDeviceTypeAvia})};
@@ -245,6 +306,7 @@ void SimAvia::controlLoop() {
                 ++badFrames_;
                 continue;
             }
+            if (std::chrono::steady_clock::now() < silentUntil_) continue;  // still booting
             handleCommand(frame, from);
         }
     }
@@ -261,47 +323,66 @@ void SimAvia::takePpsEdges() {
 }
 
 std::optional<int64_t> SimAvia::ppsEdgeFor(core::Stamp t) const {
+    const int64_t ns = t.nanoseconds();
+    if (!options_.ppsFromSync) {
+        if (options_.timeSync != TimestampType::Pps && options_.timeSync != TimestampType::Gps)
+            return std::nullopt;  // no PPS wire
+        return ns - ns % 1'000'000'000;
+    }
     for (const int64_t edge : {lastPps_.load(), previousPps_.load()}) {
-        if (edge != 0 && edge <= t.nanoseconds() && t.nanoseconds() - edge < 1'500'000'000) return edge;
+        if (edge != 0 && edge <= ns && ns - edge < 1'500'000'000) return edge;
     }
     return std::nullopt;
 }
 
 void SimAvia::stamp(PacketHeader& header, core::Stamp t) const {
     TimestampType type = timeSyncLost_ ? TimestampType::NoSync : options_.timeSync;
+    const auto ppsEdge = ppsEdgeFor(t);
     // A PPS input that went silent: the counter has nothing to count from.
-    const auto ppsEdge = options_.ppsFromSync ? ppsEdgeFor(t) : std::nullopt;
-    if (type == TimestampType::Pps && options_.ppsFromSync && !ppsEdge) type = TimestampType::NoSync;
+    if (type == TimestampType::Pps && !ppsEdge) type = TimestampType::NoSync;
+    std::optional<UtcLatch> utc;
+    {
+        std::lock_guard lock(utcMutex_);
+        utc = utc_;
+    }
+    if (utc && ppsEdge && (type == TimestampType::Pps || type == TimestampType::Gps)) {
+        // The device counts PPS edges on from the one the UTC command named.
+        const int64_t seconds = (*ppsEdge - utc->edgeNs + 500'000'000) / 1'000'000'000;
+        header.timestampType = TimestampType::Gps;
+        encodeUtcTimestamp(utc->utcNs + seconds * 1'000'000'000 + (t.nanoseconds() - *ppsEdge),
+                           header.timestamp);
+        return;
+    }
     header.timestampType = type;
     switch (type) {
         case TimestampType::Ptp:
             encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds()), header.timestamp);
             break;
         case TimestampType::Gps:
+            // PPS and GPRMC on the sync input, as the rig wires them: UTC is rig time.
             encodeUtcTimestamp(t.nanoseconds(), header.timestamp);
             break;
-        case TimestampType::Pps: {
-            const int64_t since = ppsEdge ? t.nanoseconds() - *ppsEdge : t.nanoseconds() % 1'000'000'000;
-            encodeU64Timestamp(static_cast<uint64_t>(since), header.timestamp);
+        case TimestampType::Pps:
+            encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds() - *ppsEdge), header.timestamp);
             break;
-        }
         default:
             encodeU64Timestamp(static_cast<uint64_t>((t - powerOn_).count()), header.timestamp);
             break;
     }
 }
 
-void SimAvia::sendPoints(core::Stamp start) {
-    uint8_t mode;
-    bool spherical;
-    net::Endpoint to;
-    {
-        std::lock_guard lock(mutex_);
-        mode = returnMode_, spherical = spherical_, to = hostData_;
-    }
+SimAvia::DataSnapshot SimAvia::snapshot() const {
+    std::lock_guard lock(mutex_);
+    return {firmware_.session(), firmware_.stored().slot, firmware_.stored().scanPattern,
+            firmware_.measuring(std::chrono::steady_clock::now(), errorState_), hostData_, hostImu_};
+}
+
+void SimAvia::sendPoints(const DataSnapshot& s, core::Stamp start) {
+    const bool spherical = s.session.spherical;
     takePpsEdges();
     PacketHeader header;
-    header.dataType = pointDataType(mode, spherical);
+    header.slot = s.slot;
+    header.dataType = pointDataType(s.session.returnMode, spherical);
     header.statusWord = statusWord();
     stamp(header, start);
     std::vector<uint8_t> packet;
@@ -320,74 +401,74 @@ void SimAvia::sendPoints(core::Stamp start) {
         double phiDeg = std::atan2(p.y(), p.x()) * 180 / M_PI;
         if (phiDeg < 0) phiDeg += 360;
         const auto phi = static_cast<uint16_t>(std::lround(phiDeg * 100) % 36000);
-        if (spherical && returns > 1) put<uint16_t>(packet, theta), put<uint16_t>(packet, phi);
+        if (spherical && returns > 1) appendLittleEndian<uint16_t>(packet, theta), appendLittleEndian<uint16_t>(packet, phi);
         for (int r = 0; r < returns; ++r) {
             // Later returns of a solid surface come back from the same spot, weaker.
             const auto tag = static_cast<uint8_t>(r << 4);
             const auto refl = static_cast<uint8_t>(reflectivity >> r);
             if (!spherical) {
                 for (int k = 0; k < 3; ++k)
-                    put<int32_t>(packet, static_cast<int32_t>(std::lround(p[k] * 1000)));
+                    appendLittleEndian<int32_t>(packet, static_cast<int32_t>(std::lround(p[k] * 1000)));
                 packet.push_back(refl), packet.push_back(tag);
             } else {
-                put<uint32_t>(packet, static_cast<uint32_t>(std::lround(depth * 1000)));
-                if (returns == 1) put<uint16_t>(packet, theta), put<uint16_t>(packet, phi);
+                appendLittleEndian<uint32_t>(packet, static_cast<uint32_t>(std::lround(depth * 1000)));
+                if (returns == 1) appendLittleEndian<uint16_t>(packet, theta), appendLittleEndian<uint16_t>(packet, phi);
                 packet.push_back(refl), packet.push_back(tag);
             }
         }
     }
     if (uint32_t drop = toDrop_.load(); drop > 0 && toDrop_.compare_exchange_strong(drop, drop - 1))
         return;
-    if (mayReach(to.address) && dataSocket_.sendTo(to, packet).isOk()) ++packets_;
+    std::lock_guard sockets(socketMutex_);
+    if (mayReach(s.data.address) && dataSocket_.sendTo(s.data, packet).isOk()) ++packets_;
 }
 
-void SimAvia::sendImu(core::Stamp t) {
-    net::Endpoint to;
-    {
-        std::lock_guard lock(mutex_);
-        if (!imuOn_) return;
-        to = hostImu_;
-    }
+void SimAvia::sendImu(const DataSnapshot& s, core::Stamp t) {
+    if (!s.session.imuOn) return;
     const BodyMotion motion = model_.world().motionAt(t);
     PacketHeader header;
+    header.slot = s.slot;
     header.dataType = static_cast<uint8_t>(DataType::Imu);
     header.statusWord = statusWord();
     stamp(header, t);
     std::vector<uint8_t> packet;
     encodePacketHeader(header, packet);
-    for (int k = 0; k < 3; ++k) put<float>(packet, static_cast<float>(motion.angularVelocity[k]));
+    for (int k = 0; k < 3; ++k) appendLittleEndian<float>(packet, static_cast<float>(motion.angularVelocity[k]));
     for (int k = 0; k < 3; ++k)
-        put<float>(packet, static_cast<float>(motion.specificForce[k] / kGravity));
-    if (mayReach(to.address) && dataSocket_.sendTo(to, packet).isOk()) ++imuPackets_;
+        appendLittleEndian<float>(packet, static_cast<float>(motion.specificForce[k] / kGravity));
+    std::lock_guard sockets(socketMutex_);
+    if (mayReach(s.imu.address) && dataSocket_.sendTo(s.imu, packet).isOk()) ++imuPackets_;
 }
 
 void SimAvia::dataLoop() {
     std::optional<core::Stamp> nextPacket, nextImu;
     while (!stop_) {
-        if (!sampling_) {
+        const DataSnapshot s = snapshot();
+        // Sampling asked for, but the motor is off (power-saving, standby) or spinning up:
+        // nothing is measured until the device is back in the normal state.
+        if (!sampling_ || !s.measuring) {
             nextPacket.reset(), nextImu.reset();
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
             continue;
         }
-        const core::Stamp now = core::rigNow();
-        uint8_t mode;
-        bool spherical;
-        {
-            std::lock_guard lock(mutex_);
-            mode = returnMode_, spherical = spherical_;
+        if (s.scanPattern != patternInUse_) {
+            model_.setPattern(s.scanPattern == 1 ? aviaRepetitiveLine : aviaRosette);
+            patternInUse_ = s.scanPattern;
         }
+        const core::Stamp now = core::rigNow();
         const int64_t period =
-            recordsPerPacket(pointDataType(mode, spherical)) * kAviaPointIntervalNs;
+            recordsPerPacket(pointDataType(s.session.returnMode, s.session.spherical)) *
+            kAviaPointIntervalNs;
         if (!nextPacket) nextPacket = now, nextImu = now;
         // A packet leaves once its last shot is measured; falling far behind (an overloaded
         // host) skips ahead, which the driver sees and counts as lost packets.
         if (now - *nextPacket > std::chrono::milliseconds(200)) *nextPacket = now;
         while (*nextPacket + core::Duration(period) <= now) {
-            sendPoints(*nextPacket);
+            sendPoints(s, *nextPacket);
             *nextPacket += core::Duration(period);
         }
         while (*nextImu <= now) {
-            sendImu(*nextImu);
+            sendImu(s, *nextImu);
             *nextImu += core::Duration(kImuPeriodNs);
         }
         std::this_thread::sleep_for(std::chrono::microseconds(500));
@@ -399,7 +480,14 @@ std::map<std::string, uint64_t> SimAvia::counters() const {
             {"packets_sent", packets_.load()},
             {"imu_sent", imuPackets_.load()},
             {"commands", commands_.load()},
-            {"bad_frames", badFrames_.load()}};
+            {"bad_frames", badFrames_.load()},
+            {"commands_refused", refused_.load()},
+            {"commands_bad_length", badLength_.load()},
+            {"commands_unsupported", unsupported_.load()},
+            {"commands_unknown", unknown_.load()},
+            {"frames_ignored", ignored_.load()},
+            {"abnormal_status_pushes", abnormalPushes_.load()},
+            {"reboots", reboots_.load()}};
 }
 
 }  // namespace livgm::drivers::sim
@@ -410,6 +498,20 @@ using namespace livox;
 using core::Status;
 using core::StatusCode;
 using sim::World;
+
+std::string simulatedAviaCommandTable() {
+    const auto size = [](int bytes) { return bytes < 0 ? std::string("list") : std::to_string(bytes) + " B"; };
+    std::string out;
+    for (const auto& c : sim::aviaCommands()) {
+        char line[160];
+        std::snprintf(line, sizeof line, "  %u/0x%02X  %-32s", c.set, c.id, c.name);
+        out += line;
+        out += c.supported ? "request " + size(c.requestBytes) + ", reply " + size(c.ackBytes)
+                           : std::string("not on an Avia: answered with a failure");
+        out += "\n";
+    }
+    return out;
+}
 
 core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
     const SimulatedAviaSpec& spec, const core::WorldDescription& world, core::Stamp worldOrigin) {

@@ -14,6 +14,7 @@
 #include "../livox/control_frame.hpp"
 #include "../livox/data_packet.hpp"
 #include "../net/udp_socket.hpp"
+#include "avia_firmware.hpp"
 #include "avia_scan_model.hpp"
 #include "livgm/drivers/simulated_avia.hpp"
 
@@ -31,6 +32,8 @@ struct SimAviaOptions {
     bool allowNonLoopback = false;
     // How long the device waits for a heartbeat before it drops the host and broadcasts again.
     std::chrono::milliseconds hostTimeout{5000};
+    // How long a reboot keeps it silent before it broadcasts again.
+    double bootSeconds = 1;
     core::Extrinsic extrinsic;
     double rangeNoiseM = 0.02;
     // With timeSync Pps: the PPS is the sync service's `pps` line (its rising edges on
@@ -64,12 +67,25 @@ class SimAvia final : public SimulatedAvia {
     void controlLoop();
     void dataLoop();
     void handleCommand(const livox::ControlFrame& frame, const net::Endpoint& from);
+    void apply(const CommandOutcome& outcome);
     void sendAck(const livox::ControlFrame& request, std::vector<uint8_t> payload,
                  const net::Endpoint& to);
-    livox::WorkState workState() const;
     uint32_t statusWord() const;
-    void sendPoints(core::Stamp packetStart);
-    void sendImu(core::Stamp t);
+    // Push Abnormal Status (general 0x07) while the status word reports a warning or an error.
+    void pushAbnormalStatus(std::chrono::steady_clock::time_point now);
+    // A reboot: the host is dropped, the device goes silent, then comes back on its stored IP.
+    void reboot();
+    // What the data thread reads from the session once per pass.
+    struct DataSnapshot {
+        AviaSessionSettings session;
+        uint8_t slot;
+        uint8_t scanPattern;
+        bool measuring;
+        net::Endpoint data, imu;
+    };
+    DataSnapshot snapshot() const;
+    void sendPoints(const DataSnapshot& s, core::Stamp packetStart);
+    void sendImu(const DataSnapshot& s, core::Stamp t);
     void stamp(livox::PacketHeader& header, core::Stamp t) const;
     bool mayReach(uint32_t address) const;
 
@@ -78,16 +94,29 @@ class SimAvia final : public SimulatedAvia {
     std::atomic<DeviceState> state_{DeviceState::Unconfigured};
     std::atomic<bool> stop_{false};
     std::thread control_, data_;
+    // The data thread sends on dataSocket_ under socketMutex_, so a reboot may rebind both.
+    std::mutex socketMutex_;
     net::UdpSocket commandSocket_, dataSocket_;
+    uint32_t boundIp_;
     const core::Stamp powerOn_;
 
-    mutable std::mutex mutex_;  // guards the host session below
+    mutable std::mutex mutex_;  // guards the host session and the firmware below
+    AviaFirmware firmware_;
     net::Endpoint hostData_, hostImu_, hostCommand_;
-    std::chrono::steady_clock::time_point connectedAt_{}, lastHeartbeat_{};
-    uint8_t returnMode_;
-    bool spherical_ = false;
-    bool imuOn_ = false;
+    std::chrono::steady_clock::time_point lastHeartbeat_{};
+    std::optional<std::chrono::steady_clock::time_point> rebootAt_;
+    std::chrono::steady_clock::time_point silentUntil_{};
     uint16_t broadcastSequence_ = 0;
+    uint16_t pushSequence_ = 0;
+    uint32_t lastPushedWord_ = 0;
+    std::chrono::steady_clock::time_point nextPush_{};
+    // The last update-UTC command: the UTC it named for the PPS edge before it arrived.
+    struct UtcLatch {
+        int64_t utcNs;
+        int64_t edgeNs;  // rig time of that edge
+    };
+    mutable std::mutex utcMutex_;  // guards utc_: the data thread stamps with it
+    std::optional<UtcLatch> utc_;
 
     std::atomic<bool> connected_{false};
     std::atomic<bool> sampling_{false};
@@ -98,11 +127,15 @@ class SimAvia final : public SimulatedAvia {
     std::atomic<int64_t> lastPps_{0};
     std::atomic<int64_t> previousPps_{0};
     void takePpsEdges();
-    // The PPS edge a packet measured at `t` counts from; empty while the input is silent.
+    // The PPS edge a packet measured at `t` counts from: the sync service's edges with
+    // ppsFromSync, else every whole second; empty while the input is silent or absent.
     std::optional<int64_t> ppsEdgeFor(core::Stamp t) const;
     std::atomic<uint32_t> toDrop_{0};
     std::atomic<uint64_t> broadcasts_{0}, packets_{0}, imuPackets_{0}, commands_{0}, badFrames_{0};
+    std::atomic<uint64_t> refused_{0}, badLength_{0}, unsupported_{0}, unknown_{0}, ignored_{0};
+    std::atomic<uint64_t> abnormalPushes_{0}, reboots_{0};
     uint64_t shot_ = 0;  // data thread only
+    uint8_t patternInUse_ = 0;  // data thread only
 };
 
 }  // namespace livgm::drivers::sim

@@ -63,6 +63,9 @@ expect 2 "simulator.ip: '127.0.0.256' is not an IPv4 address" "$livgm" record --
 
 # The simulated Avia as its own process.
 expect 0 "--broadcast-code" "$livgm" sim avia --help
+expect 0 "0/0x09  get IP information  *request 0 B, reply 14 B" "$livgm" sim avia --help
+expect 0 "1/0x04  fan on/off  *not on an Avia" "$livgm" sim avia --help
+expect 0 "SIGUSR1  toggles the error state" "$livgm" sim avia --help
 expect 2 "--ip is required" "$livgm" sim avia
 expect 2 "15 characters" "$livgm" sim avia --ip 127.0.0.70 --broadcast-code ABC
 expect 2 "not an IPv4 address" "$livgm" sim avia --ip 127.0.0.999

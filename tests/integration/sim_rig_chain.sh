@@ -89,13 +89,15 @@ part=$(ls -d "$work"/part/*/ | head -1)
 "$livgm" log info "$part/log_000.mcap" --json >"$work/part.json"
 topics=$(json 'j.topics.map(t => t.topic).sort().join(",")' <"$work/part.json")
 scans=$(json 'j.topics.find(t => t.topic === "/livox/lidar").messages' <"$work/part.json")
-first_imu=$(json 'j.topics.find(t => t.topic === "/imu/data").first_stamp_ns' <"$work/part.json")
-log_first_imu=$(json 'j.topics.find(t => t.topic === "/imu/data").first_stamp_ns' <"$work/info.json")
+# --from counts in log time (when each message was received) from the first message played.
+stamps="$src/tests/interop/topic_stamps.mjs"
+first_played=$(for t in /imu/data /livox/lidar; do node "$stamps" "$session/log_000.mcap" $t log | head -1; done | sort -n | head -1)
+first_imu=$(node "$stamps" "$part/log_000.mcap" /imu/data log | head -1)
 echo "partial replay: topics $topics, $scans scans, $wall ms wall"
 check "--topics plays only those topics ($topics)" test "$topics" = "/imu/data,/livox/lidar"
 check "--duration 3s at rate 1 plays about 3 s of scans ($scans)" holds "$scans >= 26 && $scans <= 32"
-check "--from 5s starts 5 s into the log (first IMU $(( (first_imu - log_first_imu) / 1000000 )) ms in)" \
-    holds "($first_imu - $log_first_imu) / 1e6 >= 4995 && ($first_imu - $log_first_imu) / 1e6 <= 5010"
+check "--from 5s starts 5 s into the log (first IMU received $(( (first_imu - first_played) / 1000000 )) ms in)" \
+    holds "($first_imu - $first_played) / 1e6 >= 5000 && ($first_imu - $first_played) / 1e6 <= 5010"
 
 # Bad input: not a session, a bad --from.
 "$livgm" replay "$work" --out "$work/bad" >/dev/null 2>"$work/bad.err"

@@ -38,7 +38,7 @@ livgm_unit_tests(livgm_sim_tests
 # Drivers against their simulated devices over real loopback sockets. Label "realtime": they
 # need the simulated Avia to generate its full 240 000 points/s, which sanitized builds cannot.
 livgm_unit_tests(livgm_livox_link_tests
-    SOURCES ../integration/livox_link_test.cpp
+    SOURCES ../integration/livox_link_test.cpp ../integration/sim_avia_commands_test.cpp
     LIBS livgm_drivers livgm_sync livgm_sim Eigen3::Eigen
     LABELS realtime)
 

@@ -40,6 +40,10 @@ public:
     virtual bool sampling() const = 0;
 };
 
+// The SDK 1 commands the simulator answers, one line each: set/id, name, request and reply
+// sizes, or that the Avia refuses it. For `livgm sim avia --help`.
+std::string simulatedAviaCommandTable();
+
 // The spec is checked here: a bad address or code is an InvalidInput error that says so.
 core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const SimulatedAviaSpec& spec,
                                                                  const core::WorldDescription& world,
