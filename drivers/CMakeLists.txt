@@ -5,6 +5,12 @@ add_library(livgm_drivers STATIC
     src/device.cpp
     src/device_factory.cpp
     src/periodic_device.cpp
+    canimu/bosch_mm_protocol.cpp
+    canimu/can_bus_state.cpp
+    canimu/can_imu.cpp
+    canimu/can_transport.cpp
+    canimu/fake_can_bus.cpp
+    canimu/socketcan_transport.cpp
     camera/aravis_camera.cpp
     camera/genicam_settings.cpp
     camera/jpeg_preview.cpp
@@ -24,6 +30,7 @@ add_library(livgm_drivers STATIC
     sim/avia_firmware.cpp
     sim/avia_scan_model.cpp
     sim/sim_avia.cpp
+    sim/sim_can_imu.cpp
     sim/sim_camera.cpp
     sim/sim_gige_camera.cpp
     sim/sim_imu.cpp

@@ -129,7 +129,12 @@ void printText(const recorder::LogSummary& s) {
     printDrops(s);
     for (const auto& d : s.devices) {
         if (d.events.empty()) continue;  // its status messages were lost with the damage
-        if (d.camera) {
+        if (d.kind == "imu") {
+            std::printf("IMU %s on %s: lost %llu times, %llu samples dropped incomplete, %llu malformed frames\n",
+                        d.device.c_str(), d.topic.c_str(), static_cast<unsigned long long>(d.reconnects),
+                        static_cast<unsigned long long>(d.lostPackets),
+                        static_cast<unsigned long long>(d.malformedDatagrams));
+        } else if (d.kind == "camera") {
             std::printf(
                 "camera %s on %s: %llu reconnects, %llu failed and %llu malformed frames, "
                 "%llu missing packets\n",

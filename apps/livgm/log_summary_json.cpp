@@ -62,7 +62,7 @@ std::string logSummaryJson(const recorder::LogSummary& s) {
         j.beginObject()
             .field("topic", d.topic)
             .field("device", d.device)
-            .field("kind", d.camera ? "camera" : "lidar")
+            .field("kind", d.kind)
             .field("reconnects", d.reconnects)
             .field("failed_frames", d.failedFrames)
             .field("underruns", d.underruns)

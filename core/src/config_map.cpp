@@ -118,7 +118,19 @@ std::string ConfigMap::optionalChoice(const std::string& key,
 double ConfigMap::toNumber(const std::string& key, const YAML::Node& value, double min,
                            double max) {
     double number = 0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) ||
+    // Hexadecimal integers (CAN IDs: 0x174) as YAML 1.2's core schema writes them.
+    const auto hex = [&] {
+        const std::string& t = value.Scalar();
+        if (t.size() < 3 || t[0] != '0' || (t[1] != 'x' && t[1] != 'X')) return false;
+        size_t used = 0;
+        try {
+            number = static_cast<double>(std::stoll(t.substr(2), &used, 16));
+        } catch (const std::exception&) {
+            return false;
+        }
+        return used == t.size() - 2;
+    };
+    if (!value.IsScalar() || !(hex() || YAML::convert<double>::decode(value, number)) ||
         !std::isfinite(number)) {
         fail(key,
              "expected a number, found '" + (value.IsScalar() ? value.Scalar() : "a list") + "'");
@@ -187,6 +199,23 @@ std::vector<double> ConfigMap::optionalNumbers(const std::string& key, size_t si
                                                double max, std::vector<double> fallback) {
     used_.insert(key);
     return has(key) ? requiredNumbers(key, size, min, max) : fallback;
+}
+
+std::vector<std::string> ConfigMap::optionalStrings(const std::string& key, size_t size,
+                                                    std::vector<std::string> fallback) {
+    used_.insert(key);
+    if (!has(key)) return fallback;
+    const YAML::Node value = valueOf(key);
+    if (!value.IsSequence()) fail(key, "expected a list of names, e.g. [a, b, c]");
+    if (size != 0 && value.size() != size) {
+        fail(key, "expected " + std::to_string(size) + " names, found " + std::to_string(value.size()));
+    }
+    std::vector<std::string> names;
+    for (const auto& element : value) {
+        if (!element.IsScalar()) fail(key, "expected a list of names, e.g. [a, b, c]");
+        names.push_back(element.Scalar());
+    }
+    return names;
 }
 
 ConfigMap ConfigMap::requiredMap(const std::string& key) {

@@ -19,6 +19,7 @@ size_t dataBytes(const FrameInfo&) { return 0; }
 size_t dataBytes(const CameraStatus& p) {
     return p.device.size() + p.triggerMode.size() + p.lastError.size();
 }
+size_t dataBytes(const ImuStatus& p) { return p.device.size() + p.busState.size() + p.lastError.size(); }
 size_t dataBytes(const TriggerEvent& p) { return p.line.size(); }
 size_t dataBytes(const SyncStatus& p) {
     size_t bytes = p.ptpPortState.size() + p.lastError.size();

@@ -4,13 +4,14 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <set>
 
 #include "livgm/core/config_map.hpp"
 
 namespace livgm::core {
 namespace {
 
-const std::vector<std::string> kDrivers = {"sim"};
+const std::vector<std::string> kImuDrivers = {"sim", "canimu"};
 const std::vector<std::string> kLidarDrivers = {"sim", "livox"};
 
 bool isIpv4(const std::string& text) {
@@ -104,10 +105,67 @@ LidarDescription readLidar(ConfigMap map) {
     return lidar;
 }
 
+std::vector<std::string> readAxes(ConfigMap& map, const std::string& key, const std::vector<std::string>& fallback,
+                                  const std::set<std::string>& channels) {
+    if (!map.has(key)) return fallback;
+    const auto axes = map.optionalStrings(key, 3, fallback);
+    std::set<std::string> seen;
+    for (const auto& axis : axes) {
+        const std::string channel = !axis.empty() && axis[0] == '-' ? axis.substr(1) : axis;
+        if (!channels.count(channel)) {
+            std::string names;
+            for (const auto& c : channels) names += (names.empty() ? "" : ", ") + c;
+            map.fail(key, "'" + axis + "' is not a channel of the sensor; use " + names + ", each optionally negated with '-'");
+        }
+        if (!seen.insert(channel).second) map.fail(key, "channel '" + channel + "' is used twice");
+    }
+    return axes;
+}
+
+CanImuSettings readCanImu(ConfigMap map, const std::string& protocolFallback) {
+    CanImuSettings can;
+    can.interface = map.requiredString("interface");
+    if (can.interface.empty() || can.interface.size() > 15) {
+        map.fail("interface", "a SocketCAN interface name has 1 to 15 characters, e.g. can0");
+    }
+    can.protocol = map.optionalChoice("protocol", {"mm7.10", "mm5.10"}, protocolFallback);
+    // The MM7.10 and MM5.10 run at 500 kbit/s or 1 Mbit/s.
+    const auto bitrate = map.optionalInteger("bitrate", 125000, 1000000, can.bitrate);
+    if (bitrate != 500000 && bitrate != 1000000) map.fail("bitrate", "the Bosch MM sensors run at 500000 or 1000000 bit/s");
+    can.bitrate = static_cast<uint32_t>(bitrate);
+    const auto ids = map.optionalNumbers("ids", 3, 0, 0x7FF, {0x174, 0x178, 0x17C});
+    can.ids.clear();
+    for (double id : ids) {
+        if (id != std::floor(id)) map.fail("ids", "CAN IDs are whole numbers (0x000 to 0x7FF)");
+        can.ids.push_back(static_cast<uint32_t>(id));
+    }
+    if (can.ids[0] == can.ids[1] || can.ids[1] == can.ids[2] || can.ids[0] == can.ids[2])
+        map.fail("ids", "the three frames need three different IDs");
+    // The five-axis MM5.10 measures no pitch rate: that axis reads "none" (zero, and its
+    // covariance says unknown).
+    const bool fiveAxis = can.protocol == "mm5.10";
+    if (fiveAxis) can.gyroAxes = {"-roll", "none", "yaw"};
+    can.gyroAxes = readAxes(map, "gyro_axes", can.gyroAxes,
+                            fiveAxis ? std::set<std::string>{"roll", "yaw", "none"}
+                                     : std::set<std::string>{"roll", "pitch", "yaw"});
+    can.accelAxes = readAxes(map, "accel_axes", can.accelAxes, {"ax", "ay", "az"});
+    can.rateLsbDegS = map.optionalNumber("rate_lsb_deg_s", 1e-6, 1, can.rateLsbDegS);
+    can.rateOffsetDegS = map.optionalNumber("rate_offset_deg_s", -10000, 10000, can.rateOffsetDegS);
+    can.accelLsbG = map.optionalNumber("accel_lsb_g", 1e-7, 1, can.accelLsbG);
+    can.accelOffsetG = map.optionalNumber("accel_offset_g", -100, 100, can.accelOffsetG);
+    can.lostAfterPeriods = map.optionalNumber("lost_after_periods", 1, 1000, can.lostAfterPeriods);
+    if (auto sim = map.optionalMap("simulator")) {
+        can.simulated = true;
+        sim->finish();
+    }
+    map.finish();
+    return can;
+}
+
 ImuDescription readImu(ConfigMap map) {
     ImuDescription imu;
     imu.name = map.requiredString("name");
-    imu.driver = map.requiredChoice("driver", kDrivers);
+    imu.driver = map.requiredChoice("driver", kImuDrivers);
     imu.topic = map.optionalString("topic", imu.topic);
     imu.frameId = map.optionalString("frame_id", imu.frameId);
     imu.rateHz = map.optionalNumber("rate_hz", 1, 4000, imu.rateHz);
@@ -117,6 +175,10 @@ ImuDescription readImu(ConfigMap map) {
     imu.accelBiasWalk = map.optionalNumber("accel_bias_walk", 0, 10, imu.accelBiasWalk);
     imu.extrinsic = readExtrinsic(map);
     imu.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
+    if (imu.driver == "canimu") {
+        if (!map.has("can")) map.fail("can", "driver canimu needs a 'can:' section (interface, protocol, ids)");
+        imu.can = readCanImu(map.requiredMap("can"), "mm7.10");
+    }
     map.finish();
     return imu;
 }
@@ -243,7 +305,7 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
         for (const auto& l : rig.lidars)
             if (l.driver == "sim" || l.livox.simulator.enabled) return true;
         for (const auto& i : rig.imus)
-            if (i.driver == "sim") return true;
+            if (i.driver == "sim" || i.can.simulated) return true;
         for (const auto& c : rig.cameras)
             if (c.driver == "sim" || c.aravis.simulator.enabled) return true;
         return false;

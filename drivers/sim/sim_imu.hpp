@@ -11,6 +11,27 @@
 
 namespace livgm::drivers::sim {
 
+// What an IMU mounted at the rig file's extrinsic measures at each sample: the world's motion
+// at that point of the rig, biases wandering as random walks, and white noise of the rig file's
+// densities. Thread-bound (the noise generator has state); call once per sample, in order.
+class ImuMeasurementModel {
+  public:
+    ImuMeasurementModel(const core::ImuDescription& description, std::shared_ptr<const World> world);
+    struct Reading {
+        Eigen::Vector3d gyro, accel;   // rad/s and m/s², in the IMU's frame
+        double gyroSigma, accelSigma;  // of the white noise per sample
+    };
+    Reading measure(core::Stamp stamp);
+
+  private:
+    core::ImuDescription description_;
+    std::shared_ptr<const World> world_;
+    Eigen::Isometry3d bodyFromImu_;
+    GaussianNoise noise_;
+    Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d accelBias_ = Eigen::Vector3d::Zero();
+};
+
 class SimImu final : public PeriodicDevice {
   public:
     SimImu(const core::ImuDescription& description, std::shared_ptr<const World> world);
@@ -22,11 +43,7 @@ class SimImu final : public PeriodicDevice {
     void produce(core::Stamp stamp) override;
 
     core::ImuDescription description_;
-    std::shared_ptr<const World> world_;
-    Eigen::Isometry3d bodyFromImu_;
-    GaussianNoise noise_;
-    Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
-    Eigen::Vector3d accelBias_ = Eigen::Vector3d::Zero();
+    ImuMeasurementModel model_;
     std::atomic<uint64_t> samples_{0};
 };
 

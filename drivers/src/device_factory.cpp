@@ -4,9 +4,13 @@
 #include <cmath>
 
 #include "../camera/aravis_camera.hpp"
+#include "../canimu/can_imu.hpp"
+#include "../canimu/fake_can_bus.hpp"
+#include "../canimu/socketcan_transport.hpp"
 #include "../livox/livox_lidar.hpp"
 #include "../sim/sim_avia.hpp"
 #include "../sim/sim_camera.hpp"
+#include "../sim/sim_can_imu.hpp"
 #include "../sim/sim_gige_camera.hpp"
 #include "../sim/sim_imu.hpp"
 #include "../sim/sim_lidar.hpp"
@@ -100,6 +104,30 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
         devices.push_back(std::make_unique<sim::SimLidar>(d, world));
     }
     for (const auto& d : rig.imus) {
+        if (d.driver == "canimu" && mode == DeviceMode::Offline && !d.can.simulated) {
+            return core::Status(core::StatusCode::InvalidInput,
+                                rig.sourceFile + ": imu '" + d.name +
+                                    "' is a real device; offline generation needs every device simulated");
+        }
+        if (d.driver == "canimu" && mode != DeviceMode::Offline) {
+            if (auto s = needClocks(d.name); !s.isOk()) return s;
+            canimu::CanTransportOpener open;
+            if (d.can.simulated) {
+                // The simulated IMU sends its frames on a fake bus that only its driver reads.
+                if (auto s = needWorld(d.name); !s.isOk()) return s;
+                auto bus = canimu::FakeCanBus::create("simulated " + d.can.interface);
+                if (!bus.isOk()) return bus.status();
+                devices.push_back(std::make_unique<sim::SimCanImu>(d, world, bus.value()));
+                open = [bus = bus.value()]() -> core::Result<std::unique_ptr<canimu::CanTransport>> {
+                    return bus->transport();
+                };
+            } else {
+                open = [interface = d.can.interface] { return canimu::SocketCanTransport::open(interface); };
+            }
+            devices.push_back(std::make_unique<canimu::CanImu>(d, std::move(open), clocks->clockFor("can/" + d.name)));
+            continue;
+        }
+        // Offline, a simulated CAN IMU measures the same samples without the bus in between.
         if (auto s = needWorld(d.name); !s.isOk()) return s;
         devices.push_back(std::make_unique<sim::SimImu>(d, world));
     }

@@ -25,3 +25,26 @@ lidars:
     scan_period_ms: 100
     # PLACEHOLDER: body <- LiDAR, nominal mounting, not calibrated.
     extrinsic: {translation: [0.0, 0.0, 0.0], rotation_rpy_deg: [0.0, 0.0, 0.0]}
+
+imus:
+  # The rig's external IMU, a Bosch MM7.10 on the CAN bus (SocketCAN can0, 1 Mbit/s; the bitrate
+  # is set where the interface is brought up, by systemd-networkd's [CAN] BitRate=).
+  # PLACEHOLDERS: the IDs, rate and scaling are the MM7.10 defaults of the Bosch documentation
+  # (shared notes §4); IDs, bitrate and rate are per-order settings of each unit, so check its
+  # calibration sheet. The noise densities and the extrinsic are nominal, not measured.
+  - name: imu
+    driver: canimu
+    topic: /imu/data                  # and /imu/status
+    frame_id: imu
+    rate_hz: 100
+    gyro_noise_density: 0.00016       # PLACEHOLDER, rad/s/sqrt(Hz)
+    accel_noise_density: 0.0016       # PLACEHOLDER, m/s^2/sqrt(Hz)
+    extrinsic: {translation: [0.0, 0.0, 0.0], rotation_rpy_deg: [0.0, 0.0, 0.0]}  # PLACEHOLDER
+    can:
+      interface: can0
+      bitrate: 1000000
+      protocol: mm7.10                # mm7.10 | mm5.10
+      ids: [0x174, 0x178, 0x17C]      # yaw rate + ay, roll rate + ax, pitch rate + az
+      gyro_axes: [-roll, pitch, yaw]  # x, y, z of frame_id; the Bosch ROS driver negates roll
+      accel_axes: [ax, ay, az]
+      lost_after_periods: 3

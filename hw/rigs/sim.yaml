@@ -32,15 +32,28 @@ lidars:
       time_sync: none          # none | ptp | gps | pps
 
 imus:
-  # The external IMU of the rig (on CAN on the real rig), simulated.
+  # The external IMU of the rig, a Bosch MM7.10 on CAN, through the real canimu driver: its
+  # simulated twin sends the MM7.10's three frames per sample on a fake CAN bus (this machine's
+  # kernel has no SocketCAN), which the driver reads as it reads can0 on the rig.
   - name: imu
-    driver: sim
-    topic: /imu/data
+    driver: canimu
+    topic: /imu/data             # and /imu/status
     frame_id: imu
     rate_hz: 200
-    gyro_noise_density: 0.00016   # rad/s/sqrt(Hz), BMI088-like
+    gyro_noise_density: 0.00016   # rad/s/sqrt(Hz)
     accel_noise_density: 0.0016   # m/s^2/sqrt(Hz)
     extrinsic: {translation: [0.011, 0.0234, -0.044], rotation_rpy_deg: [0, 0, 0]}
+    can:
+      interface: can0
+      bitrate: 1000000
+      protocol: mm7.10           # mm7.10 | mm5.10
+      ids: [0x174, 0x178, 0x17C]  # the sensor's three frames, in order
+      gyro_axes: [-roll, pitch, yaw]  # x, y, z of frame_id (the Bosch ROS driver negates roll)
+      accel_axes: [ax, ay, az]
+      # The real sensor sends on its own clock (3 periods, the default, suits it); the simulated
+      # one shares this machine's cores with the renderer and can stall for a few periods.
+      lost_after_periods: 20
+      simulator: {}
 
 cameras:
   # The camera on the real camera path: the Aravis driver over GigE Vision (GVCP/GVSP on

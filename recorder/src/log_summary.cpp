@@ -94,6 +94,38 @@ void noteChanges(DeviceHealth& d, const core::CameraStatus* before, const core::
     d.malformedDatagrams = now.malformed;
 }
 
+// The same for an IMU on a CAN bus.
+void noteChanges(DeviceHealth& d, const core::ImuStatus* before, const core::ImuStatus& now) {
+    const int64_t t = now.header.stamp.nanoseconds();
+    if (!before || before->connected != now.connected) {
+        const bool lost = before && now.lostLinks > before->lostLinks;
+        d.events.push_back({t, now.connected                 ? "connected"
+                               : lost                        ? "IMU LOST: " + now.lastError
+                               : before && before->connected ? "disconnected: the driver stopped"
+                               : now.lastError.empty()       ? "waiting for the IMU"
+                                                             : "waiting for the IMU: " + now.lastError});
+    }
+    if (!before || before->busState != now.busState) {
+        d.events.push_back({t, (now.busState == "bus-off" ? "BUS OFF" : "bus " + now.busState)});
+    }
+    if (before && now.restarts > before->restarts) {
+        d.events.push_back({t, "CAN controller restarted " + std::to_string(now.restarts - before->restarts) + " times"});
+    }
+    if (before && now.incompleteSamples > before->incompleteSamples) {
+        d.events.push_back({t, std::to_string(now.incompleteSamples - before->incompleteSamples) +
+                                   " samples dropped incomplete (a frame missing or out of order)"});
+    }
+    if (before && now.flaggedSamples > before->flaggedSamples) {
+        d.events.push_back({t, std::to_string(now.flaggedSamples - before->flaggedSamples) +
+                                   " samples flagged by the sensor (status bits " +
+                                   std::to_string(now.lastStatusBits) + ")"});
+    }
+    d.device = now.device;
+    d.reconnects = now.lostLinks;
+    d.lostPackets = now.incompleteSamples;
+    d.malformedDatagrams = now.wrongLengthFrames + now.unknownFrames;
+}
+
 }  // namespace
 
 LogSummary summarizeLog(const std::string& path) {
@@ -105,6 +137,7 @@ LogSummary summarizeLog(const std::string& path) {
     std::map<uint16_t, size_t> statusChannels;  // channel -> index in summary.devices
     std::map<uint16_t, core::LidarStatus> lastStatus;
     std::map<uint16_t, core::CameraStatus> lastCameraStatus;
+    std::map<uint16_t, core::ImuStatus> lastImuStatus;
     std::map<uint16_t, std::vector<int64_t>> stamps;
     SyncHealthTracker sync;
 
@@ -112,13 +145,19 @@ LogSummary summarizeLog(const std::string& path) {
     callbacks.onSchema = [&](const SchemaRecord& s) { schemaNames[s.id] = s.name; };
     callbacks.onChannel = [&](const ChannelRecord& c) {
         byChannel[c.id] = summary.topics.size();
-        summary.topics.push_back({.topic = c.topic, .schema = schemaNames[c.schemaId]});
-        const bool camera = schemaNames[c.schemaId] == "livgm_msgs/msg/CameraStatus";
-        if (camera || schemaNames[c.schemaId] == "livgm_msgs/msg/LidarStatus") {
+        TopicSummary topic;
+        topic.topic = c.topic, topic.schema = schemaNames[c.schemaId];
+        summary.topics.push_back(std::move(topic));
+        const std::string& schema = schemaNames[c.schemaId];
+        const char* kind = schema == schemas::cameraStatus().name ? "camera"
+                           : schema == schemas::imuStatus().name  ? "imu"
+                           : schema == schemas::lidarStatus().name ? "lidar"
+                                                                   : nullptr;
+        if (kind) {
             statusChannels[c.id] = summary.devices.size();
             DeviceHealth device;
             device.topic = c.topic;
-            device.camera = camera;
+            device.kind = kind;
             summary.devices.push_back(std::move(device));
         }
     };
@@ -139,21 +178,18 @@ LogSummary summarizeLog(const std::string& path) {
         stamps[m.channelId].push_back(stamp);
         sync.add(t.schema, m.data, stamp);
         const auto it = statusChannels.find(m.channelId);
-        if (it != statusChannels.end() && summary.devices[it->second].camera) {
-            if (const auto status = decodeCameraStatus(m.data)) {
-                const auto last = lastCameraStatus.find(m.channelId);
-                noteChanges(summary.devices[it->second],
-                            last == lastCameraStatus.end() ? nullptr : &last->second, *status);
-                lastCameraStatus[m.channelId] = *status;
-            }
-        } else if (it != statusChannels.end()) {
-            if (const auto status = decodeLidarStatus(m.data)) {
-                const auto last = lastStatus.find(m.channelId);
-                noteChanges(summary.devices[it->second],
-                            last == lastStatus.end() ? nullptr : &last->second, *status);
-                lastStatus[m.channelId] = *status;
-            }
-        }
+        if (it == statusChannels.end()) return;
+        DeviceHealth& device = summary.devices[it->second];
+        // Each status against the one before it on the same channel.
+        const auto follow = [&](auto& lastByChannel, auto decoded) {
+            if (!decoded) return;
+            const auto last = lastByChannel.find(m.channelId);
+            noteChanges(device, last == lastByChannel.end() ? nullptr : &last->second, *decoded);
+            lastByChannel[m.channelId] = *decoded;
+        };
+        if (device.kind == "camera") follow(lastCameraStatus, decodeCameraStatus(m.data));
+        else if (device.kind == "imu") follow(lastImuStatus, decodeImuStatus(m.data));
+        else follow(lastStatus, decodeLidarStatus(m.data));
     };
     callbacks.onMetadata = [&](const MetadataRecord& m) {
         if (m.name != "drops") return;

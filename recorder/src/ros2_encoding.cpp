@@ -159,6 +159,25 @@ std::vector<uint8_t> encodeCdr(const core::CameraStatus& s) {
     return w.take();
 }
 
+// Field order is recorder/msg/ImuStatus.msg's.
+std::vector<uint8_t> encodeCdr(const core::ImuStatus& s) {
+    CdrWriter w(256);
+    putHeader(w, s.header);
+    w.string(s.device);
+    w.put<uint8_t>(s.connected);
+    w.string(s.busState);
+    for (uint64_t v : {s.samples, s.frames, s.incompleteSamples, s.wrongLengthFrames, s.unknownFrames,
+                       s.zeroSamples, s.flaggedSamples, s.errorFrames, s.busOffs, s.restarts, s.overflows,
+                       s.lostLinks}) {
+        w.put<uint64_t>(v);
+    }
+    w.put<uint8_t>(s.lastStatusBits);
+    w.put<double>(s.temperatureC);
+    w.put<int64_t>(s.lastReceiveTimeNs);
+    w.string(s.lastError);
+    return w.take();
+}
+
 std::vector<uint8_t> encodeCdr(const core::FrameInfo& info) {
     CdrWriter w(64);
     putHeader(w, info.header);
@@ -344,6 +363,26 @@ std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cd
     return s;
 }
 
+std::optional<core::ImuStatus> decodeImuStatus(std::span<const uint8_t> cdr) {
+    CdrReader r(cdr);
+    core::ImuStatus s;
+    s.header = readHeader(r);
+    s.device = r.string();
+    s.connected = r.get<uint8_t>();
+    s.busState = r.string();
+    for (uint64_t* v : {&s.samples, &s.frames, &s.incompleteSamples, &s.wrongLengthFrames, &s.unknownFrames,
+                        &s.zeroSamples, &s.flaggedSamples, &s.errorFrames, &s.busOffs, &s.restarts, &s.overflows,
+                        &s.lostLinks}) {
+        *v = r.get<uint64_t>();
+    }
+    s.lastStatusBits = r.get<uint8_t>();
+    s.temperatureC = r.get<double>();
+    s.lastReceiveTimeNs = r.get<int64_t>();
+    s.lastError = r.string();
+    if (!r.ok()) return std::nullopt;
+    return s;
+}
+
 std::optional<core::CompressedImage> decodeCompressedImage(std::span<const uint8_t> cdr) {
     CdrReader r(cdr);
     core::CompressedImage image;
@@ -478,6 +517,7 @@ std::optional<core::Payload> decodePayload(const std::string& schema,
     if (schema == schemas::frameInfo().name) return shared(decodeFrameInfo(cdr), received);
     if (schema == schemas::triggerEvent().name) return shared(decodeTriggerEvent(cdr), received);
     if (schema == schemas::syncStatus().name) return shared(decodeSyncStatus(cdr), received);
+    if (schema == schemas::imuStatus().name) return shared(decodeImuStatus(cdr), received);
     return std::nullopt;
 }
 
@@ -499,6 +539,7 @@ const Ros2Schema& schemaOf(const core::CameraStatus&) { return schemas::cameraSt
 const Ros2Schema& schemaOf(const core::FrameInfo&) { return schemas::frameInfo(); }
 const Ros2Schema& schemaOf(const core::TriggerEvent&) { return schemas::triggerEvent(); }
 const Ros2Schema& schemaOf(const core::SyncStatus&) { return schemas::syncStatus(); }
+const Ros2Schema& schemaOf(const core::ImuStatus&) { return schemas::imuStatus(); }
 
 }  // namespace
 

@@ -117,6 +117,11 @@ const Ros2Schema& syncStatus() {
     return s;
 }
 
+const Ros2Schema& imuStatus() {
+    static const Ros2Schema s = compose("livgm_msgs/msg/ImuStatus", imuStatusMsg(), kHeaderDeps);
+    return s;
+}
+
 const Ros2Schema& scanInfo() {
     static const Ros2Schema s = compose("livgm_msgs/msg/ScanInfo", scanInfoMsg(), kHeaderDeps);
     return s;

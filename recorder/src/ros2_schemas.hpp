@@ -17,6 +17,7 @@ const Ros2Schema& cameraStatus();
 const Ros2Schema& frameInfo();
 const Ros2Schema& triggerEvent();
 const Ros2Schema& syncStatus();
+const Ros2Schema& imuStatus();
 
 // The text of recorder/msg/LidarStatus.msg, generated at build time.
 const char* lidarStatusMsg();
@@ -26,5 +27,6 @@ const char* frameInfoMsg();
 const char* triggerEventMsg();
 const char* clockStateMsg();
 const char* syncStatusMsg();
+const char* imuStatusMsg();
 
 }  // namespace livgm::recorder::schemas

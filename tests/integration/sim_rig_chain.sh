@@ -43,6 +43,11 @@ check "the trigger ran at 10 Hz ($edges edges in ${duration} s)" holds "$edges >
 # 31 % unmatched, stays far outside 10 %.)
 check "the camera's frames are on their trigger edges, at most 10 % flagged ($matched matched, $unmatched not)" \
     holds "$matched >= (${duration} - 4) * 10 && $unmatched * 10 <= $matched"
+# The external IMU came over the (fake) CAN bus through the canimu driver, whole.
+imu_samples=$(json 'j.topics.find(t => t.topic === "/imu/data").messages' <"$work/info.json")
+imu_health=$(json '((d) => d ? `${d.device} lost ${d.reconnects} dropped ${d.lost_packets} malformed ${d.malformed_datagrams}` : "none")(j.devices.find(d => d.kind === "imu"))' <"$work/info.json")
+check "/imu/data came through the CAN IMU driver at 200 Hz, nothing dropped ($imu_samples samples; $imu_health)" \
+    holds "$imu_samples >= (${duration} - 1) * 200 && '$imu_health' === 'can0 mm7.10 lost 0 dropped 0 malformed 0'"
 first_move=$(node -e '
   const rows = require("fs").readFileSync(process.argv[1], "utf8").split("\n").filter(l => l && l[0] !== "#").map(l => l.split(" ").map(Number));
   const moved = rows.find(r => Math.hypot(r[1] - rows[0][1], r[2] - rows[0][2], r[3] - rows[0][3]) > 0.001);

@@ -82,6 +82,14 @@ const golden = {
     frames_unmatched: 9n, ptp_enabled: true, ptp_reachable: true, ptp_port_state: "MASTER",
     ptp_master_present: true, ptp_offset_ns: -250n, ptp_path_delay_ns: 2880n, last_error: "",
   }],
+  imu_status: [ownType("ImuStatus.msg"), {
+    header: { ...header, frame_id: "imu" },
+    device: "can0 mm7.10", connected: true, bus_state: "error-passive",
+    samples: 6000n, frames: 18003n, incomplete_samples: 2n, wrong_length_frames: 1n, unknown_frames: 3n,
+    zero_samples: 4n, flagged_samples: 5n, error_frames: 6n, bus_offs: 1n, restarts: 1n, overflows: 7n,
+    lost_links: 2n, last_status_bits: 4, temperature_c: 36.5, last_receive_time_ns: 1700000000123456789n,
+    last_error: "can0: bus-off",
+  }],
   imu: ["sensor_msgs/Imu", {
     header: { ...header, frame_id: "livox_imu" },
     orientation: { x: 0, y: 0, z: 0, w: 1 },

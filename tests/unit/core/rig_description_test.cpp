@@ -109,6 +109,41 @@ TEST(RigDescription, LoadsTheRealAviaRig) {
     EXPECT_FALSE(rig->hasWorld);  // a real rig needs no simulated world
 }
 
+TEST(RigDescription, TheRigsCanImuIsAnMm710WithHexIdsAndItsAxes) {
+    const auto real = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/avia.yaml");
+    ASSERT_TRUE(real.isOk()) << real.status().message();
+    ASSERT_EQ(real->imus.size(), 1u);
+    const CanImuSettings& can = real->imus[0].can;
+    EXPECT_EQ(real->imus[0].driver, "canimu");
+    EXPECT_EQ(can.interface, "can0");
+    EXPECT_EQ(can.bitrate, 1000000u);
+    EXPECT_EQ(can.ids, (std::vector<uint32_t>{0x174, 0x178, 0x17C}));
+    EXPECT_EQ(can.gyroAxes, (std::vector<std::string>{"-roll", "pitch", "yaw"}));
+    EXPECT_FALSE(can.simulated);
+    const auto sim = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+    ASSERT_TRUE(sim.isOk());
+    EXPECT_TRUE(sim->imus[0].can.simulated);
+}
+
+TEST(RigDescription, CanImuSettingsAreChecked) {
+    const std::string base = "rig: r\nimus:\n  - name: imu\n    driver: canimu\n";
+    EXPECT_NE(errorOf(base).find("driver canimu needs a 'can:' section"), std::string::npos);
+    const std::string can = base + "    can:\n      interface: can0\n";
+    EXPECT_NE(errorOf(can + "      ids: [0x174, 0x174, 0x17C]\n").find("three different IDs"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      ids: [0x174, 0x178, 0x800]\n").find("out of range [0, 2047]"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      gyro_axes: [roll, pitch, heading]\n").find("'heading' is not a channel"),
+              std::string::npos);
+    EXPECT_NE(errorOf(can + "      accel_axes: [ax, -ax, az]\n").find("channel 'ax' is used twice"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      bitrate: 250000\n").find("500000 or 1000000"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      protocol: mm9\n").find("'mm9' is not one of: mm7.10, mm5.10"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      baud: 1000000\n").find("can.baud: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf(can + "      simulator: {}\n").find("need a 'world:' section"), std::string::npos);
+    // The five-axis MM5.10 has no pitch rate: that axis reads "none".
+    const auto five = parseRigDescription(can + "      protocol: mm5.10\n", "rig.yaml");
+    ASSERT_TRUE(five.isOk()) << five.status().message();
+    EXPECT_EQ(five->imus[0].can.gyroAxes, (std::vector<std::string>{"-roll", "none", "yaw"}));
+}
+
 TEST(RigDescription, LivoxSettingsAreChecked) {
     const std::string base = "rig: r\nlidars:\n  - name: a\n    driver: livox\n";
     EXPECT_NE(errorOf(base + "    return_mode: quad\n")

@@ -183,11 +183,11 @@ TEST(DeviceFactory, BuildsEveryDeviceOfTheSimulatedRig) {
     sync::ClockBoard clocks;
     const auto devices = createDevices(rig.value(), DeviceMode::Live, {}, nullptr, &clocks);
     ASSERT_TRUE(devices.isOk()) << devices.status().message();
-    // The simulated Avia and camera come before their drivers, so they answer when the drivers
-    // open them.
+    // The simulated Avia, CAN IMU and camera come before their drivers, so they answer when the
+    // drivers open them.
     std::vector<std::string> names;
     for (const auto& d : devices.value()) names.push_back(d->name());
-    EXPECT_EQ(names, (std::vector<std::string>{"avia-sim", "avia", "imu", "camera-sim", "camera"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"avia-sim", "avia", "imu-sim", "imu", "camera-sim", "camera"}));
 }
 
 }  // namespace livgm::drivers::sim

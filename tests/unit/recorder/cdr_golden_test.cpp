@@ -125,6 +125,27 @@ TEST(CdrGolden, CameraStatus) {
     }
 }
 
+TEST(CdrGolden, ImuStatus) {
+    core::ImuStatus s;
+    s.header = header("imu");
+    s.device = "can0 mm7.10", s.connected = true, s.busState = "error-passive";
+    s.samples = 6000, s.frames = 18003, s.incompleteSamples = 2, s.wrongLengthFrames = 1, s.unknownFrames = 3;
+    s.zeroSamples = 4, s.flaggedSamples = 5, s.errorFrames = 6, s.busOffs = 1, s.restarts = 1, s.overflows = 7;
+    s.lostLinks = 2, s.lastStatusBits = 4, s.temperatureC = 36.5, s.lastReceiveTimeNs = 1700000000123456789;
+    s.lastError = "can0: bus-off";
+    const auto bytes = encodeCdr(s);
+    EXPECT_EQ(bytes, golden("imu_status"));
+    const auto back = decodeImuStatus(bytes);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->busState, "error-passive");
+    EXPECT_EQ(back->lostLinks, 2u);
+    EXPECT_EQ(back->temperatureC, 36.5);
+    EXPECT_EQ(back->lastError, s.lastError);
+    for (size_t n = 0; n < bytes.size(); n += 7) {
+        EXPECT_FALSE(decodeImuStatus(std::span(bytes).first(n)).has_value()) << n;
+    }
+}
+
 TEST(CdrGolden, FrameInfo) {
     core::FrameInfo info;
     info.header = header("camera");

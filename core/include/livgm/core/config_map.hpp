@@ -52,6 +52,10 @@ class ConfigMap {
     std::vector<double> optionalNumbers(const std::string& key, size_t size, double min, double max,
                                         std::vector<double> fallback);
 
+    // A list of strings of exactly `size` elements (size 0: any length).
+    std::vector<std::string> optionalStrings(const std::string& key, size_t size,
+                                             std::vector<std::string> fallback);
+
     ConfigMap requiredMap(const std::string& key);
     std::optional<ConfigMap> optionalMap(const std::string& key);
     // A list of mappings; an absent key gives an empty list.

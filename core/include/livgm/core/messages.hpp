@@ -213,13 +213,37 @@ struct SyncStatus {
     std::string lastError;
 };
 
+// Health of an IMU on a CAN bus as its driver sees it (drivers/canimu), about once a second.
+struct ImuStatus {
+    Header header;
+    std::string device;    // interface and protocol preset: "can0 mm7.10"
+    bool connected = false;  // frames arriving; lost after the rig file's silence
+    std::string busState;  // error-active | error-warning | error-passive | bus-off
+    uint64_t samples = 0;            // published
+    uint64_t frames = 0;             // data frames of the preset's IDs
+    uint64_t incompleteSamples = 0;  // dropped: a frame missing, out of order or of another counter
+    uint64_t wrongLengthFrames = 0;  // a preset ID with the wrong DLC
+    uint64_t unknownFrames = 0;      // IDs the preset does not use, and datagrams that are no frame
+    uint64_t zeroSamples = 0;        // all raw zeros (the sensor starting): dropped
+    uint64_t flaggedSamples = 0;     // status bits set: initialising published flagged, else dropped
+    uint64_t errorFrames = 0;
+    uint64_t busOffs = 0;
+    uint64_t restarts = 0;
+    uint64_t overflows = 0;          // controller receive or transmit buffer overflows
+    uint64_t lostLinks = 0;          // silences and unplugs that made it lost
+    uint8_t lastStatusBits = 0;      // 0x1 unavailable, 0x2 signal failure, 0x4 initialising
+    double temperatureC = 0;         // NaN where the sensor reports none
+    int64_t lastReceiveTimeNs = 0;   // the last frame's kernel receive time (rig time)
+    std::string lastError;
+};
+
 // What the bus carries: a topic and one immutable, shared payload.
 using Payload = std::variant<std::shared_ptr<const PointCloud>, std::shared_ptr<const Imu>,
                              std::shared_ptr<const Image>, std::shared_ptr<const CompressedImage>,
                              std::shared_ptr<const CameraInfo>, std::shared_ptr<const LidarStatus>,
                              std::shared_ptr<const ScanInfo>, std::shared_ptr<const CameraStatus>,
                              std::shared_ptr<const FrameInfo>, std::shared_ptr<const TriggerEvent>,
-                             std::shared_ptr<const SyncStatus>>;
+                             std::shared_ptr<const SyncStatus>, std::shared_ptr<const ImuStatus>>;
 
 struct Message {
     std::string topic;

@@ -61,9 +61,26 @@ struct LidarDescription {
     LivoxSettings livox;  // driver "livox" only
 };
 
+// An IMU on a CAN bus (driver "canimu", SocketCAN): the frames of a protocol preset, and how
+// its channels map onto the IMU frame's axes.
+struct CanImuSettings {
+    std::string interface = "can0";  // SocketCAN interface name
+    uint32_t bitrate = 1000000;      // the bus's, which the interface must be set up with (networkd)
+    std::string protocol = "mm7.10";  // mm7.10 | mm5.10 (Bosch; shared/notes/camera-l515-can-sync.md §4)
+    std::vector<uint32_t> ids = {0x174, 0x178, 0x17C};  // standard IDs of the preset's frames, in order
+    // Each output axis (x, y, z of frame_id) takes one sensor channel, optionally negated:
+    // rates roll | pitch | yaw, accelerations ax | ay | az. The Bosch ROS driver negates roll.
+    std::vector<std::string> gyroAxes = {"-roll", "pitch", "yaw"};
+    std::vector<std::string> accelAxes = {"ax", "ay", "az"};
+    double rateLsbDegS = 0.005, rateOffsetDegS = -163.84;    // phys = raw x lsb + offset
+    double accelLsbG = 0.000127465, accelOffsetG = -4.1768;
+    double lostAfterPeriods = 3;  // silence this long (in sample periods): the IMU is lost
+    bool simulated = false;       // `simulator:` present: the twin on a fake bus feeds the driver
+};
+
 struct ImuDescription {
     std::string name;
-    std::string driver;
+    std::string driver;  // "sim" (in-process, from the synthetic world) or "canimu"
     std::string topic = "/livox/imu";
     std::string frameId = "livox_imu";
     double rateHz = 200;
@@ -73,6 +90,7 @@ struct ImuDescription {
     double accelBiasWalk = 0;  // m/s³/√Hz
     Extrinsic extrinsic;
     Duration timeOffset{0};  // as for LidarDescription
+    CanImuSettings can;      // driver "canimu" only
 };
 
 // A GenICam camera through Aravis (driver "aravis"): the MV-CA013 on USB3 Vision, its GigE

@@ -41,13 +41,13 @@ struct TopicSummary {
 struct DeviceHealth {
     std::string topic;
     std::string device;
-    bool camera = false;  // a CameraStatus topic; else a LidarStatus one
+    std::string kind = "lidar";  // lidar | camera | imu: a LidarStatus, CameraStatus or ImuStatus topic
     uint64_t failedFrames = 0;  // cameras: buffers the stream failed (lost packets, timeouts)
     uint64_t underruns = 0;     // cameras: frames lost for want of a free buffer
     uint64_t missingFrames = 0;  // cameras: frame ids that never arrived
     uint64_t completedFrames = 0;  // cameras: buffers the stream completed
-    uint64_t reconnects = 0;
-    uint64_t lostPackets = 0;
+    uint64_t reconnects = 0;      // IMUs: the times it was lost (silence, unplug, bus-off)
+    uint64_t lostPackets = 0;     // IMUs: samples dropped incomplete
     uint64_t malformedDatagrams = 0;
     uint64_t strangerDatagrams = 0;
     uint8_t timeSyncSource = 0;

@@ -28,6 +28,7 @@ std::vector<uint8_t> encodeCdr(const core::CameraInfo& info);
 std::vector<uint8_t> encodeCdr(const core::LidarStatus& status);
 std::vector<uint8_t> encodeCdr(const core::ScanInfo& info);
 std::vector<uint8_t> encodeCdr(const core::CameraStatus& status);
+std::vector<uint8_t> encodeCdr(const core::ImuStatus& status);
 std::vector<uint8_t> encodeCdr(const core::FrameInfo& info);
 std::vector<uint8_t> encodeCdr(const core::TriggerEvent& event);
 std::vector<uint8_t> encodeCdr(const core::SyncStatus& status);
@@ -36,6 +37,7 @@ std::vector<uint8_t> encodeCdr(const core::Payload& payload);
 // Our own status messages are read back by `livgm log info`; empty for a malformed payload.
 std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr);
 std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cdr);
+std::optional<core::ImuStatus> decodeImuStatus(std::span<const uint8_t> cdr);
 std::optional<core::FrameInfo> decodeFrameInfo(std::span<const uint8_t> cdr);
 std::optional<core::TriggerEvent> decodeTriggerEvent(std::span<const uint8_t> cdr);
 std::optional<core::SyncStatus> decodeSyncStatus(std::span<const uint8_t> cdr);
