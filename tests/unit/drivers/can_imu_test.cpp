@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <linux/can/error.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <thread>
 
@@ -150,6 +152,27 @@ TEST(SocketCan, SaysWhatIsMissingWhenTheKernelOrInterfaceIsAbsent) {
     const std::string& why = opened.status().message();
     EXPECT_TRUE(why.find("AF_CAN") != std::string::npos || why.find("livgmcan9") != std::string::npos) << why;
     EXPECT_EQ(opened.status().code(), core::StatusCode::Unavailable);
+}
+
+// Where this machine's kernel has vcan (`ip link add dev vcan0 type vcan && ip link set vcan0
+// up`), the real SocketCAN transport is tested on it as the fake is; elsewhere the test says why
+// it did not run.
+TEST(SocketCan, OnVcan0FiltersAndTimestampsAsTheFakeDoes) {
+    auto opened = SocketCanTransport::open("vcan0");
+    if (!opened.isOk()) GTEST_SKIP() << "no vcan0 here: " << opened.status().message();
+    auto transport = std::move(opened).value();
+    ASSERT_TRUE(transport->setFilters({{0x174, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG}}, CAN_ERR_BUSOFF).isOk());
+    auto writer = SocketCanTransport::open("vcan0");
+    ASSERT_TRUE(writer.isOk());
+    // A second raw socket on the same interface writes; CAN_RAW loops frames back to other sockets.
+    for (const auto& f : {mm7Frame(0x175, 1, 1, 0), mm7Frame(0x174, 9, 1, 0)})
+        ASSERT_EQ(::write(writer.value()->fd(), &f, sizeof f), static_cast<ssize_t>(sizeof f));
+    std::this_thread::sleep_for(20ms);
+    auto got = transport->receive();
+    ASSERT_TRUE(got.isOk() && got.value()) << "the 0x174 frame";
+    EXPECT_EQ(got.value()->frame.can_id, 0x174u);
+    EXPECT_GT(got.value()->receiveTimeNs, 0);
+    EXPECT_FALSE(transport->receive().value()) << "0x175 is filtered out";
 }
 
 // The driver against a fake bus that the test writes on.

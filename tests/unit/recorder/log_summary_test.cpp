@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "livgm/recorder/ros2_encoding.hpp"
 #include "test_log.hpp"
 
 namespace livgm::recorder {
@@ -35,6 +36,46 @@ TEST(LogSummary, CountsRatesStampsGapsAndBytesPerTopic) {
     EXPECT_EQ(topic.largestGapNs, 500'000'000);
     EXPECT_EQ(topic.largestGapAtNs, int64_t{2'000'000'000} + 500'000'000);
     EXPECT_NEAR(topic.rateHz(), 300 / ((topic.lastStampNs - topic.firstStampNs) * 1e-9), 1e-9);
+}
+
+TEST(LogSummary, ACanImusLossBusOffAndDropsAreEventsOfItsDevice) {
+    const std::string path = testing::tempPath("imu_status.mcap");
+    McapWriter writer;
+    ASSERT_TRUE(writer.open(path, {}).isOk());
+    const auto schema = writer.addSchema("livgm_msgs/msg/ImuStatus", "ros2msg", "x").value();
+    const auto channel = writer.addChannel("/imu/status", schema, "cdr", {}).value();
+    core::ImuStatus s;
+    s.device = "can0 mm7.10", s.busState = "error-active";
+    uint32_t sequence = 0;
+    int64_t t = 1'000'000'000;
+    const auto write = [&] {
+        s.header.stamp = core::Stamp::fromNanoseconds(t += 1'000'000'000);
+        ASSERT_TRUE(writer.write(channel, sequence++, t, t, encodeCdr(s)).isOk());
+    };
+    write();                                      // waiting
+    s.connected = true, write();                  // connected
+    s.busState = "bus-off", s.busOffs = 1, write();
+    s.busState = "error-active", s.restarts = 1, write();
+    s.incompleteSamples = 3, write();
+    s.connected = false, s.lostLinks = 1, s.lastError = "no frame for 30 ms", write();
+    s.connected = true, write();
+    s.connected = false, write();                 // the driver stopped
+    ASSERT_TRUE(writer.close().isOk());
+
+    const auto summary = summarizeLog(path);
+    ASSERT_EQ(summary.devices.size(), 1u);
+    const DeviceHealth& d = summary.devices[0];
+    EXPECT_EQ(d.kind, "imu");
+    EXPECT_EQ(d.device, "can0 mm7.10");
+    EXPECT_EQ(d.reconnects, 1u);
+    EXPECT_EQ(d.lostPackets, 3u);
+    std::vector<std::string> events;
+    for (const auto& e : d.events) events.push_back(e.what);
+    EXPECT_EQ(events, (std::vector<std::string>{
+                          "waiting for the IMU", "bus error-active", "connected", "BUS OFF", "bus error-active",
+                          "CAN controller restarted 1 times",
+                          "3 samples dropped incomplete (a frame missing or out of order)",
+                          "IMU LOST: no frame for 30 ms", "connected", "disconnected: the driver stopped"}));
 }
 
 using Kind = TopicSummary::Anomaly::Kind;
