@@ -108,3 +108,6 @@ add_test(NAME syncd_fake_gpio_gprmc_ptp
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/syncd_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/syncd)
 set_tests_properties(syncd_fake_gpio_gprmc_ptp PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 150)
+add_test(NAME deploy_units_network_ptp
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/deploy_config_test.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/deploy)
