@@ -23,6 +23,8 @@ add_subdirectory(recorder)
 add_subdirectory(mapping)
 add_subdirectory(apps)
 
+include(cmake/install.cmake)
+
 if(LIVGM_BUILD_BENCH)
     add_subdirectory(bench)
 endif()

@@ -111,3 +111,6 @@ set_tests_properties(syncd_fake_gpio_gprmc_ptp PROPERTIES RESOURCE_LOCK sim_rig_
 add_test(NAME deploy_units_network_ptp
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/deploy_config_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/deploy)
+add_test(NAME debian_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/package_test.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/package)

@@ -225,6 +225,14 @@ core::Result<std::shared_ptr<const Scene>> loadScene(const std::string& path) {
 namespace {
 std::string sceneFolder() {
     if (const char* env = std::getenv("LIVGM_SCENES")) return env;
+    // An installed livgm (bin/livgm) has its scenes in ../share/livgm/scenes; a build tree's
+    // binary reads them from the source tree.
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const auto installed = exe.parent_path().parent_path() / "share" / "livgm" / "scenes";
+        if (std::filesystem::is_directory(installed, ec)) return installed.string();
+    }
     return LIVGM_SCENES_DIR;
 }
 }  // namespace

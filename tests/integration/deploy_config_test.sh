@@ -17,7 +17,7 @@ if ! command -v systemd-analyze >/dev/null; then
 else
     # The units name the installed binary; point them at the one just built.
     for unit in "$src"/systemd/*.service "$src"/systemd/*.target; do
-        sed "s|/usr/local/bin/livgm|$livgm|" "$unit" >"$work/units/$(basename "$unit")"
+        sed "s|/usr/bin/livgm|$livgm|" "$unit" >"$work/units/$(basename "$unit")"
     done
     for unit in "$work"/units/*; do
         name=$(basename "$unit")
@@ -42,13 +42,33 @@ else
 fi
 
 python3 "$src/tests/integration/check_networkd.py" "$src"/systemd/network/* >"$work/networkd.out"
-check "the networkd files parse ($(tr '\n' ' ' <"$work/networkd.out"))" test $? -eq 0
+rc=$?
+check "the networkd files parse ($(tr '\n' ' ' <"$work/networkd.out"))" test $rc -eq 0
 printf '[Match]\nName=can0\n[CAN]\nBitrate=1M\n' >"$work/typo.network"
 check "the networkd checker catches a misspelt key" test "$(python3 "$src/tests/integration/check_networkd.py" "$work/typo.network")" != ""
-grep -q "^BitRate=1M" "$src/systemd/network/10-livgm-can.network"
-check "the CAN link runs at the rig file's 1 Mbit/s" test $? -eq 0
+check "the CAN link runs at the rig file's 1 Mbit/s" grep -q "^BitRate=1M" "$src/systemd/network/10-livgm-can.network"
 rig_bitrate=$(sed -n 's/^ *bitrate: *\([0-9]*\).*/\1/p' "$src/hw/rigs/avia.yaml" | head -1)
 check "hw/rigs/avia.yaml's CAN bitrate matches the network file ($rig_bitrate)" test "$rig_bitrate" = 1000000
+
+# udev: `udevadm verify` where this systemd has it (253+), else the checker of keys and operators.
+if command -v udevadm >/dev/null && udevadm verify --help >/dev/null 2>&1; then
+    out=$(udevadm verify "$src"/udev/*.rules 2>&1)
+    rc=$?
+    check "udevadm verify takes the rules${out:+: $out}" test $rc -eq 0
+else
+    echo "udev: no \`udevadm verify\` here; checking keys and operators with check_udev_rules.py"
+fi
+out=$(python3 "$src/tests/integration/check_udev_rules.py" "$src"/udev/*.rules)
+check "the udev rules parse${out:+: $out}" test -z "$out"
+printf 'SUBSYSTEM=="gpio", GROUP=="gpio"\n' >"$work/typo.rules"
+check "the udev checker catches a match on an assignment key" test -n "$(python3 "$src/tests/integration/check_udev_rules.py" "$work/typo.rules")"
+# Every group the rules hand devices to is one the recorder's unit joins, and the other way round.
+rule_groups=$(grep -o 'GROUP="[a-z]*"' "$src"/udev/*.rules | sed 's/.*GROUP="\(.*\)"/\1/' | sort -u | tr '\n' ' ')
+unit_groups=$(sed -n 's/^SupplementaryGroups=//p' "$src/systemd/livgm-record.service" | tr ' ' '\n' | sort -u | tr '\n' ' ')
+check "the rules' groups ($rule_groups) are the recorder's groups ($unit_groups)" test "$rule_groups" = "$unit_groups"
+for name in l515-depth l515-color; do
+    check "the L515's $name node has a stable name" grep -q "SYMLINK+=\"$name\"" "$src/udev/99-livgm.rules"
+done
 
 if command -v ptp4l >/dev/null; then
     # Parsed and run for a moment on the loopback (software stamps: lo has no PHC), with its

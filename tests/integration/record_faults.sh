@@ -17,7 +17,8 @@ json() { node -e "const j=JSON.parse(require('fs').readFileSync(0)); console.log
 
 echo "== split by size"
 "$livgm" record --rig "$rig" --duration 7s --split-size 9MB --out "$work/split" >"$work/split.out" 2>"$work/split.err"
-check "a split recording exits 0 ($(tail -1 "$work/split.err"))" test $? -eq 0
+rc=$?  # taken before the message's $(...) would reset it
+check "a split recording exits 0 ($(tail -1 "$work/split.err"))" test $rc -eq 0
 mapfile -t files < <(ls "$work"/split/*/log_*.mcap)
 check "a 7 s session at 9 MB per file makes at least 3 files (${#files[@]})" test "${#files[@]}" -ge 3
 for f in "${files[@]}"; do

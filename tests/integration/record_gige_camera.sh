@@ -20,7 +20,8 @@ kill -9 "$fake_pid"
 sleep 3
 fake_pid=$(fake)
 wait $record_pid
-check "record exits 0 ($(tail -1 "$work/rec.err"))" test $? -eq 0
+rc=$?  # taken before the message's $(...) would reset it
+check "record exits 0 ($(tail -1 "$work/rec.err"))" test $rc -eq 0
 grep -q "camera lost: no frame for 2.0 s" "$work/rec.err"
 check "the driver said the camera was lost" test $? -eq 0
 session=$(ls -d "$work"/rec/*/ | head -1)
