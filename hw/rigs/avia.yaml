@@ -48,3 +48,34 @@ imus:
       gyro_axes: [-roll, pitch, yaw]  # x, y, z of frame_id; the Bosch ROS driver negates roll
       accel_axes: [ax, ay, az]
       lost_after_periods: 3
+
+cameras:
+  # The Hikrobot MV-CA013-21UC on USB3 Vision, exposed by the host's trigger line on its Line0
+  # (opto-isolated input, 6-pin connector pin 2, OPTO_GND pin 5: hw/wiring.md).
+  # PLACEHOLDERS: intrinsics, distortion and extrinsic are nominal, not calibrated.
+  - name: camera
+    driver: aravis
+    topic_prefix: /camera
+    frame_id: camera
+    width: 1280
+    height: 1024
+    rate_hz: 10
+    encoding: bayer_rggb8
+    intrinsics: [863.0, 863.0, 640.0, 512.0]  # PLACEHOLDER
+    distortion: [0, 0, 0, 0, 0]               # PLACEHOLDER
+    exposure_us: 5000
+    extrinsic: {translation: [0.05, 0.0, -0.06], rotation_rpy_deg: [0.0, 0.0, 0.0]}  # PLACEHOLDER
+    aravis:
+      trigger: line0
+      device: ""            # empty: the first camera found (the log says which); or its serial
+
+sync:
+  # The host is the sync board (hw/wiring.md). PLACEHOLDERS: the chip and line offsets of the
+  # board's 40-pin header that the trigger, PPS and exposure wires are on (`gpioinfo`).
+  gpio_chip: /dev/gpiochip0
+  camera_trigger: {line: 17, rate_hz: 10, width_us: 1000}  # to the camera's Line0
+  pps: {line: 18, width_ms: 100}                           # to the Avia's sync input, via RS485
+  gprmc: {port: /dev/livgm-gprmc, baud: 9600, delay_ms: 50}  # the UTC of each PPS (udev names the port)
+  capture:
+    - {name: exposure, line: 22, edges: rising}            # the camera's Line1 (exposure active)
+  ptp: {uds_address: /var/run/ptp4l}                      # ptp4l@lidar0, master on the LiDAR port

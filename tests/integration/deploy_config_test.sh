@@ -70,6 +70,18 @@ for name in l515-depth l515-color; do
     check "the L515's $name node has a stable name" grep -q "SYMLINK+=\"$name\"" "$src/udev/99-livgm.rules"
 done
 
+# hw/wiring.md, the real rig file, the udev rules and the network files name the same wires.
+rig="$src/hw/rigs/avia.yaml"
+for key in camera_trigger pps; do
+    line=$(sed -n "s/^ *$key: {line: \([0-9]*\).*/\1/p" "$rig")
+    check "the wiring names $key's line $line of the rig file" grep -q "\`sync.$key.line\` ($line)" "$src/hw/wiring.md"
+done
+port=$(sed -n 's/^ *gprmc: {port: \([^,]*\),.*/\1/p' "$rig")
+check "the GPRMC port $port of the rig file is the udev rules' name" grep -q "SYMLINK+=\"${port#/dev/}\"" "$src/udev/99-livgm.rules"
+check "the CAN interface of the rig file is the one udev names and networkd sets up" \
+    bash -c 'grep -q "^      interface: can0" "$1" && grep -q "NAME=\"can0\"" "$2" && grep -q "^Name=can0" "$3"' _ \
+    "$rig" "$src/udev/99-livgm.rules" "$src/systemd/network/10-livgm-can.network"
+
 if command -v ptp4l >/dev/null; then
     # Parsed and run for a moment on the loopback (software stamps: lo has no PHC), with its
     # management socket out of the way of any real ptp4l.
