@@ -13,6 +13,7 @@ add_executable(livgm
     livgm/record_command.cpp
     livgm/sync_status_text.cpp
     livgm/syncd_command.cpp
+    livgm/doctor_command.cpp
     livgm/render_camera.cpp
     livgm/render_command.cpp
     livgm/record_status.cpp

@@ -1,6 +1,7 @@
 # core: time, messages, Status/Result, queues, the bus and config loading. Depends on nothing of ours.
 add_library(livgm_core STATIC
     src/bus.cpp
+    src/command_output.cpp
     src/config_map.cpp
     src/unit_text.cpp
     src/worker_pool.cpp

@@ -4,6 +4,7 @@ add_library(livgm_drivers STATIC
     src/camera_info.cpp
     src/device.cpp
     src/device_factory.cpp
+    src/device_probe.cpp
     src/periodic_device.cpp
     canimu/bosch_mm_protocol.cpp
     canimu/can_bus_state.cpp

@@ -114,3 +114,8 @@ add_test(NAME deploy_units_network_ptp
 add_test(NAME debian_package
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/package_test.sh ${PROJECT_BINARY_DIR}
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/package)
+add_test(NAME doctor_checks_a_rig
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/doctor_test.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/doctor)
+# Aravis's fake camera on GVCP port 3956, as the simulated rig's camera.
+set_tests_properties(doctor_checks_a_rig PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 120)

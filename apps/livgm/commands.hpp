@@ -28,5 +28,6 @@ Command addReportCommand(CLI::App& app);
 Command addDemoCommand(CLI::App& app);
 Command addTrainCommand(CLI::App& app);
 Command addSyncdCommand(CLI::App& app);
+Command addDoctorCommand(CLI::App& app);
 
 }  // namespace livgm::apps

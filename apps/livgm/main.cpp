@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
     auto* syncd = app.add_subcommand(
         "syncd", "The sync service: camera trigger and PPS on GPIO, GPRMC, edge capture, PTP watch");
     commands[syncd] = livgm::apps::addSyncdCommand(*syncd);
+    auto* doctor = app.add_subcommand(
+        "doctor", "Check a rig before a session: devices, links, CAN bitrate, clock, disk, service");
+    commands[doctor] = livgm::apps::addDoctorCommand(*doctor);
 
     try {
         app.parse(argc, argv);

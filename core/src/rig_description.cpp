@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/core/rig_description.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -125,8 +126,11 @@ std::vector<std::string> readAxes(ConfigMap& map, const std::string& key, const 
 CanImuSettings readCanImu(ConfigMap map, const std::string& protocolFallback) {
     CanImuSettings can;
     can.interface = map.requiredString("interface");
-    if (can.interface.empty() || can.interface.size() > 15) {
-        map.fail("interface", "a SocketCAN interface name has 1 to 15 characters, e.g. can0");
+    const bool plain = std::all_of(can.interface.begin(), can.interface.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (can.interface.empty() || can.interface.size() > 15 || !plain) {
+        map.fail("interface", "a SocketCAN interface name has 1 to 15 letters, digits, '_', '-' or '.', e.g. can0");
     }
     can.protocol = map.optionalChoice("protocol", {"mm7.10", "mm5.10"}, protocolFallback);
     // The MM7.10 and MM5.10 run at 500 kbit/s or 1 Mbit/s.

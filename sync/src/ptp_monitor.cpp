@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/sync/ptp_monitor.hpp"
 
+#include "livgm/core/command_output.hpp"
+
 #include <cmath>
 #include <cctype>
 #include <cstdio>
@@ -73,14 +75,7 @@ core::Status PtpMonitor::validate(const PtpMonitorSpec& spec) {
 PtpState PtpMonitor::poll() const {
     const std::string command = "timeout 2 " + spec_.pmc + " -u -b 0 -s " + spec_.udsPath +
                                 " 'GET PORT_DATA_SET' 'GET TIME_STATUS_NP' 'GET CURRENT_DATA_SET' 2>&1";
-    std::string output;
-    if (FILE* p = popen(command.c_str(), "r")) {
-        char buffer[512];
-        size_t n;
-        while ((n = fread(buffer, 1, sizeof buffer, p)) > 0) output.append(buffer, n);
-        pclose(p);
-    }
-    return parsePmcOutput(output, spec_.offsetLimitNs);
+    return parsePmcOutput(core::commandOutput(command), spec_.offsetLimitNs);
 }
 
 }  // namespace livgm::sync
