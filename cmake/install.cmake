@@ -8,6 +8,11 @@ install(TARGETS livgm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY sim/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/livgm)
 install(FILES hw/rigs/avia.yaml hw/rigs/sim.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/livgm/rigs)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# Debian's copyright file and (a native package's) changelog, compressed as policy wants it.
+install(FILES cmake/debian/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+execute_process(COMMAND gzip -9nc ${CMAKE_CURRENT_SOURCE_DIR}/cmake/debian/changelog
+                OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # systemd: units, the ptp4l@lidar0 drop-in, the user and the data directory.
@@ -36,10 +41,12 @@ install(CODE "
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME livgm)
 set(CPACK_PACKAGE_VENDOR "LIV-GaussMap rig stack")
-set(CPACK_PACKAGE_CONTACT "LIV-GaussMap rig stack developers <livgm@localhost>")
+set(CPACK_PACKAGE_CONTACT "LIV-GaussMap rig stack developers <livgm@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Handheld LiDAR-inertial-visual rig: drivers, sync, recorder, mapping")
-set(CPACK_PACKAGE_DESCRIPTION
-    "Drivers for the Livox Avia, Aravis cameras and a CAN IMU, the GPIO trigger and PTP sync service, an MCAP recorder, LiDAR-inertial odometry and a Gaussian map trainer, as systemd services for the rig.")
+# CPack puts the summary on the first line and indents these.
+set(CPACK_PACKAGE_DESCRIPTION "Drivers for the Livox Avia, Aravis cameras and a CAN IMU, the GPIO trigger
+and PTP sync service, an MCAP recorder, LiDAR-inertial odometry and a
+Gaussian map trainer, as systemd services for the rig.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # livgm_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
