@@ -104,14 +104,19 @@ std::optional<size_t> TriggerMatcher::choose(uint32_t frameId, int64_t estimate)
 core::ExposureStamp TriggerMatcher::match(uint32_t frameId, core::Stamp estimate) {
     std::lock_guard lock(mutex_);
     const int64_t e = estimate.nanoseconds();
+    // A latency from a single acquired frame is only confirmed by the next frame acquiring the
+    // same way: a camera's own first frame (40-90 ms off the grid) would otherwise set a latency
+    // that makes every later frame match the edge before its own, and stay so.
+    std::optional<double> heldLatency;
+    if (tentative_) heldLatency = latencyNs_, latencyNs_.reset();
     auto chosen = choose(frameId, e);
-    if (!chosen && tentative_) {
-        // The latency of a single acquired frame did not hold for the next: that frame was not
-        // what it seemed (a camera's own first frame, say). Acquire again on this one.
-        latencyNs_.reset();
-        chosen = choose(frameId, e);
+    bool acquired = !latencyNs_;
+    if (chosen && heldLatency) {
+        const double latency = static_cast<double>(e - edges_[*chosen].rigNs);
+        if (std::abs(latency - *heldLatency) <= 0.1 * static_cast<double>(periodNs_)) {
+            latencyNs_ = heldLatency, acquired = false;  // confirmed: the running estimate goes on
+        }
     }
-    const bool acquired = !latencyNs_;
     if (!chosen) {
         ++counters_.unmatched;
         tentative_ = false;

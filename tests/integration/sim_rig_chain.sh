@@ -43,6 +43,10 @@ check "the trigger ran at 10 Hz ($edges edges in ${duration} s)" holds "$edges >
 # 31 % unmatched, stays far outside 10 %.)
 check "the camera's frames are on their trigger edges, at most 10 % flagged ($matched matched, $unmatched not)" \
     holds "$matched >= (${duration} - 4) * 10 && $unmatched * 10 <= $matched"
+# Each frame on its own edge, not the one before: its first packet follows the edge by the
+# exposure and the transfer (about 30 ms), well under the 100 ms trigger period.
+read -r _ nframes _ median _ maxlat < <(node "$src/tests/interop/frame_latency.mjs" "$session/log_000.mcap")
+check "frames are stamped by their own edge (first packet $median ms after it, median of $nframes)" holds "$median < 60"
 # The external IMU came over the (fake) CAN bus through the canimu driver, whole.
 imu_samples=$(json 'j.topics.find(t => t.topic === "/imu/data").messages' <"$work/info.json")
 imu_health=$(json '((d) => d ? `${d.device} lost ${d.reconnects} dropped ${d.lost_packets} malformed ${d.malformed_datagrams}` : "none")(j.devices.find(d => d.kind === "imu"))' <"$work/info.json")

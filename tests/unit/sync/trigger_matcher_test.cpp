@@ -102,5 +102,28 @@ TEST(TriggerMatcher, AFrameWithNoEdgeNearIsFlaggedWithItsFallbackStamp) {
     EXPECT_EQ(matcher.counters().unmatched, 2u);
 }
 
+// Aravis's fake camera (and real ones at acquisition start) sends one frame of its own, off the
+// grid. Seen in the demo: that frame set a latency of 0.6 period, with which every later frame
+// matched the edge before its own, 100 ms early, for the whole session (held-out PSNR 24 dB
+// instead of 30). The latency of one acquired frame must be confirmed by the next.
+TEST(TriggerMatcher, ACamerasOwnFirstFrameOffTheGridDoesNotShiftTheLock) {
+    constexpr int64_t kTenHz = 100'000'000;
+    const int64_t t0 = 1'797'000'000'000'000'000;
+    for (const int64_t ownFrameAt : {40'000'000, 60'000'000, 90'000'000}) {
+        TriggerMatcher matcher("camera_trigger", kTenHz);
+        uint32_t sequence = 0;
+        for (int k = 0; k < 10; ++k) matcher.addEdge(edgeRecord(++sequence, t0 + k * kTenHz));
+        (void)matcher.match(1, core::Stamp::fromNanoseconds(t0 + 9 * kTenHz + ownFrameAt));
+        for (int k = 10; k < 40; ++k) {
+            const int64_t edge = t0 + k * kTenHz;
+            matcher.addEdge(edgeRecord(++sequence, edge));
+            // Exposed by its edge: the camera's stamp 2 ms before it (its own line fires early).
+            const auto stamp = matcher.match(static_cast<uint32_t>(k - 8), core::Stamp::fromNanoseconds(edge - 2'000'000));
+            ASSERT_TRUE(stamp.matched) << "own frame at +" << ownFrameAt / 1'000'000 << " ms, frame " << k;
+            EXPECT_EQ(stamp.stamp.nanoseconds(), edge) << "own frame at +" << ownFrameAt / 1'000'000 << " ms, frame " << k;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace livgm::sync
