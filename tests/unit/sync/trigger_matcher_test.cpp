@@ -103,9 +103,10 @@ TEST(TriggerMatcher, AFrameWithNoEdgeNearIsFlaggedWithItsFallbackStamp) {
 }
 
 // Aravis's fake camera (and real ones at acquisition start) sends one frame of its own, off the
-// grid. Seen in the demo: that frame set a latency of 0.6 period, with which every later frame
-// matched the edge before its own, 100 ms early, for the whole session (held-out PSNR 24 dB
-// instead of 30). The latency of one acquired frame must be confirmed by the next.
+// grid; the frames after it must still get their own edges. (The demo once locked every frame
+// onto the edge before its own for a whole session, 100 ms early; this sequence passes with the
+// matcher of then too, so it does not reproduce that start. sim_rig_chain's check of each frame's
+// latency to its first packet is what catches it.)
 TEST(TriggerMatcher, ACamerasOwnFirstFrameOffTheGridDoesNotShiftTheLock) {
     constexpr int64_t kTenHz = 100'000'000;
     const int64_t t0 = 1'797'000'000'000'000'000;
