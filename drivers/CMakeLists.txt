@@ -6,6 +6,7 @@ add_library(livgm_drivers STATIC
     src/device_factory.cpp
     src/device_probe.cpp
     src/periodic_device.cpp
+    canimu/axis_mapping.cpp
     canimu/bosch_mm_protocol.cpp
     canimu/can_bus_state.cpp
     canimu/can_imu.cpp

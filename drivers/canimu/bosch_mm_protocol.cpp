@@ -99,13 +99,17 @@ std::array<can_frame, 3> encodeBoschMm(const BoschMmLayout& layout, const CanImu
     return frames;
 }
 
-std::unique_ptr<CanImuProtocol> makeCanImuProtocol(const core::CanImuSettings& settings) {
+BoschMmLayout boschMmLayoutOf(const core::CanImuSettings& settings) {
     BoschMmLayout layout;
     std::copy_n(settings.ids.begin(), 3, layout.ids.begin());
     layout.rateLsbDegS = settings.rateLsbDegS, layout.rateOffsetDegS = settings.rateOffsetDegS;
     layout.accelLsbG = settings.accelLsbG, layout.accelOffsetG = settings.accelOffsetG;
     layout.fiveAxis = settings.protocol == "mm5.10";
-    return std::make_unique<BoschMmProtocol>(layout);
+    return layout;
+}
+
+std::unique_ptr<CanImuProtocol> makeCanImuProtocol(const core::CanImuSettings& settings) {
+    return std::make_unique<BoschMmProtocol>(boschMmLayoutOf(settings));
 }
 
 }  // namespace livgm::drivers::canimu

@@ -42,6 +42,9 @@ class BoschMmProtocol final : public CanImuProtocol {
     bool allZero_ = true;
 };
 
+// The layout of the rig file's `can:` settings (IDs, scaling, MM5.10 or MM7.10).
+BoschMmLayout boschMmLayoutOf(const core::CanImuSettings& settings);
+
 // The three frames of one sample, as the sensor sends them: for the simulated twin and tests.
 std::array<can_frame, 3> encodeBoschMm(const BoschMmLayout& layout, const CanImuChannels& sample, uint8_t counter);
 

@@ -13,24 +13,8 @@ using core::StatusCode;
 
 namespace {
 
-constexpr double kGravity = 9.80665;
-constexpr double kDegree = M_PI / 180;
 constexpr auto kStatusPeriod = std::chrono::seconds(1);
 constexpr auto kReopenPeriod = std::chrono::seconds(1);
-
-// The value of one configured axis ("-roll", "ay", "none") from a sample's channels.
-double channel(const CanImuChannels& s, const std::string& axis) {
-    const bool negated = !axis.empty() && axis[0] == '-';
-    const std::string name = negated ? axis.substr(1) : axis;
-    const double v = name == "roll"    ? s.rollDegS * kDegree
-                     : name == "pitch" ? s.pitchDegS * kDegree
-                     : name == "yaw"   ? s.yawDegS * kDegree
-                     : name == "ax"    ? s.axG * kGravity
-                     : name == "ay"    ? s.ayG * kGravity
-                     : name == "az"    ? s.azG * kGravity
-                                       : 0.0;
-    return negated ? -v : v;
-}
 
 }  // namespace
 
@@ -46,7 +30,8 @@ CanImu::CanImu(const core::ImuDescription& description, CanTransportOpener open,
       statusTopic_(statusTopicFor(description.topic)),
       open_(std::move(open)),
       clock_(std::move(clock)),
-      protocol_(makeCanImuProtocol(description.can)) {
+      protocol_(makeCanImuProtocol(description.can)),
+      axes_(axisMappingOf(description.can)) {
     status_.header.frameId = description.frameId;
     status_.device = description.can.interface + " " + description.can.protocol;
     status_.busState = busState_.state();
@@ -229,7 +214,6 @@ int64_t CanImu::sampleTime(const CanImuChannels& s) {
 }
 
 void CanImu::publishSample(const CanImuChannels& s) {
-    const auto& can = description_.can;
     const int64_t deviceNs = sampleTime(s);
     // Unavailable or a failed signal: the values mean nothing. Initialising: published, with
     // covariances of -1 ("no estimate") so that consumers can tell.
@@ -248,8 +232,9 @@ void CanImu::publishSample(const CanImuChannels& s) {
     imu->header.stamp = *stamp;
     imu->header.receiveTime = core::rigNow();
     imu->header.frameId = description_.frameId;
-    imu->angularVelocity = {channel(s, can.gyroAxes[0]), channel(s, can.gyroAxes[1]), channel(s, can.gyroAxes[2])};
-    imu->linearAcceleration = {channel(s, can.accelAxes[0]), channel(s, can.accelAxes[1]), channel(s, can.accelAxes[2])};
+    const ImuFrameReading r = toImuFrame(axes_, s);
+    imu->angularVelocity = {r.gyroRadS[0], r.gyroRadS[1], r.gyroRadS[2]};
+    imu->linearAcceleration = {r.accelMS2[0], r.accelMS2[1], r.accelMS2[2]};
     // White noise of the rig file's densities at the sample rate.
     const double gyroSigma = description_.gyroNoise * std::sqrt(description_.rateHz);
     const double accelSigma = description_.accelNoise * std::sqrt(description_.rateHz);
@@ -257,7 +242,7 @@ void CanImu::publishSample(const CanImuChannels& s) {
         imu->angularVelocityCovariance[i * 4] = gyroSigma * gyroSigma;
         imu->linearAccelerationCovariance[i * 4] = accelSigma * accelSigma;
         // An axis the sensor does not measure (the MM5.10's pitch rate) has no estimate.
-        if (can.gyroAxes[i] == "none") imu->angularVelocityCovariance[i * 4] = -1;
+        if (axes_.gyro[i].channel == ImuChannel::None) imu->angularVelocityCovariance[i * 4] = -1;
     }
     if (initialising) imu->angularVelocityCovariance[0] = imu->linearAccelerationCovariance[0] = -1;
     {

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "axis_mapping.hpp"
 #include "can_bus_state.hpp"
 #include "can_imu_protocol.hpp"
 #include "can_transport.hpp"
@@ -56,6 +57,7 @@ class CanImu final : public Device {
     CanTransportOpener open_;
     std::shared_ptr<core::ClockModel> clock_;
     std::unique_ptr<CanImuProtocol> protocol_;
+    const AxisMapping axes_;
     std::unique_ptr<CanTransport> transport_;
     core::Bus* bus_ = nullptr;
     std::atomic<DeviceState> state_{DeviceState::Unconfigured};

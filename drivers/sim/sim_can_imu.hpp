@@ -6,6 +6,7 @@
 
 #include <atomic>
 
+#include "../canimu/axis_mapping.hpp"
 #include "../canimu/bosch_mm_protocol.hpp"
 #include "../canimu/fake_can_bus.hpp"
 #include "livgm/drivers/periodic_device.hpp"
@@ -22,17 +23,12 @@ class SimCanImu final : public PeriodicDevice {
   private:
     void produce(core::Stamp stamp) override;
 
-    core::ImuDescription description_;
     ImuMeasurementModel model_;
-    canimu::BoschMmLayout layout_;
+    const canimu::BoschMmLayout layout_;
+    const canimu::AxisMapping axes_;
     std::shared_ptr<canimu::FakeCanBus> bus_;
     uint8_t counter_ = 0;
     std::atomic<uint64_t> samples_{0}, dropped_{0};
 };
-
-// The sensor's channels that the driver, mapping them with `settings`, reads as `gyro` (rad/s)
-// and `accel` (m/s²): the inverse of the rig file's axis mapping.
-canimu::CanImuChannels channelsFor(const core::CanImuSettings& settings, const Eigen::Vector3d& gyro,
-                                   const Eigen::Vector3d& accel);
 
 }  // namespace livgm::drivers::sim

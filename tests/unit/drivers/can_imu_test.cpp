@@ -325,7 +325,7 @@ TEST(SimCanImu, ChannelsInvertTheRigFilesAxisMapping) {
     core::CanImuSettings can;
     can.gyroAxes = {"-roll", "yaw", "pitch"};
     can.accelAxes = {"az", "-ax", "ay"};
-    const auto c = sim::channelsFor(can, {0.1, 0.2, 0.3}, {1, 2, 3});
+    const auto c = fromImuFrame(axisMappingOf(can), {{0.1, 0.2, 0.3}, {1, 2, 3}});
     EXPECT_NEAR(c.rollDegS, -0.1 * 180 / M_PI, 1e-9);
     EXPECT_NEAR(c.yawDegS, 0.2 * 180 / M_PI, 1e-9);
     EXPECT_NEAR(c.pitchDegS, 0.3 * 180 / M_PI, 1e-9);
