@@ -18,6 +18,12 @@ add_library(livgm_drivers STATIC
     camera/jpeg_preview.cpp
     camera/pixel_format.cpp
     camera/usb_link.cpp
+    l515/buffer_verdict.cpp
+    l515/fake_video_node.cpp
+    l515/l515_discovery.cpp
+    l515/l515_formats.cpp
+    l515/l515_stream.cpp
+    l515/linux_video_device.cpp
     livox/command_channel.cpp
     livox/commands.cpp
     livox/control_frame.cpp
@@ -36,6 +42,7 @@ add_library(livgm_drivers STATIC
     sim/sim_camera.cpp
     sim/sim_gige_camera.cpp
     sim/sim_imu.cpp
+    sim/sim_l515.cpp
     sim/sim_lidar.cpp
 )
 target_include_directories(livgm_drivers PUBLIC include)

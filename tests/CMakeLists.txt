@@ -73,6 +73,12 @@ add_test(NAME record_gige_camera
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_gige_camera.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_gige_camera)
 set_tests_properties(record_gige_camera PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 120)
+# The L515 streams of hw/rigs/sim_l515.yaml through the fake V4L2 nodes and the l515 driver
+# during a recording (issue 15).
+add_test(NAME record_l515
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_l515.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/record_l515)
+set_tests_properties(record_l515 PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 120)
 add_test(NAME sim_camera_with_aravis_client
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_camera_cli.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_camera_cli)

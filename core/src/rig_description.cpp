@@ -223,10 +223,42 @@ AravisSettings readAravis(ConfigMap& map) {
     return a;
 }
 
+L515Settings readL515(ConfigMap& map) {
+    L515Settings l;
+    l.device = map.optionalString("device", l.device);
+    if (l.device != "auto" && l.device.rfind("/dev/", 0) != 0) {
+        map.fail("device", "use auto (found by USB id) or a path under /dev, e.g. /dev/l515-depth");
+    }
+    l.serial = map.optionalString("serial", "");
+    l.buffers = static_cast<uint32_t>(map.optionalInteger("buffers", 2, 32, l.buffers));
+    l.lostAfterS = map.optionalNumber("lost_after_s", 0.1, 60, l.lostAfterS);
+    if (auto sim = map.optionalMap("simulator")) {
+        l.simulated = true;
+        sim->finish();
+    }
+    return l;
+}
+
+// The L515's modes (drivers/l515/l515_formats.hpp has the same table for the driver and the fake).
+void checkL515Mode(ConfigMap& map, const CameraDescription& c) {
+    const bool color = c.encoding == "rgb8";
+    if (c.encoding != "16UC1" && c.encoding != "mono8" && !color) {
+        map.fail("encoding", "an L515 stream is 16UC1 (depth), mono8 (infrared) or rgb8 (colour)");
+    }
+    const std::vector<std::pair<uint32_t, uint32_t>> sizes =
+        color ? std::vector<std::pair<uint32_t, uint32_t>>{{1920, 1080}, {1280, 720}, {960, 540}}
+              : std::vector<std::pair<uint32_t, uint32_t>>{{1024, 768}, {640, 480}, {320, 240}};
+    if (std::find(sizes.begin(), sizes.end(), std::pair{c.width, c.height}) == sizes.end()) {
+        map.fail("width", std::string("the L515's ") + (color ? "colour" : "depth and infrared") +
+                              " sizes are " + (color ? "1920x1080, 1280x720, 960x540" : "1024x768, 640x480, 320x240"));
+    }
+    if (std::abs(c.rateHz - 30) > 1e-9) map.fail("rate_hz", "the L515 streams at 30 frames per second only");
+}
+
 CameraDescription readCamera(ConfigMap map) {
     CameraDescription camera;
     camera.name = map.requiredString("name");
-    camera.driver = map.requiredChoice("driver", {"sim", "aravis"});
+    camera.driver = map.requiredChoice("driver", {"sim", "aravis", "l515"});
     camera.topicPrefix = map.optionalString("topic_prefix", camera.topicPrefix);
     camera.frameId = map.optionalString("frame_id", camera.frameId);
     camera.width = static_cast<uint32_t>(map.requiredInteger("width", 16, 8192));
@@ -254,6 +286,13 @@ CameraDescription readCamera(ConfigMap map) {
         if (camera.encoding == "16UC1") {
             map.fail("encoding", "an Aravis camera delivers bayer_rggb8, mono8 or rgb8, not depth");
         }
+    }
+    if (camera.driver == "l515") {
+        if (auto l515 = map.optionalMap("l515")) {
+            camera.l515 = readL515(*l515);
+            l515->finish();
+        }
+        checkL515Mode(map, camera);
     }
     map.finish();
     return camera;
@@ -311,7 +350,7 @@ RigDescription readRig(ConfigMap root, const std::string& file) {
         for (const auto& i : rig.imus)
             if (i.driver == "sim" || i.can.simulated) return true;
         for (const auto& c : rig.cameras)
-            if (c.driver == "sim" || c.aravis.simulator.enabled) return true;
+            if (c.driver == "sim" || c.aravis.simulator.enabled || c.l515.simulated) return true;
         return false;
     }();
     if (simulated && !rig.hasWorld) {

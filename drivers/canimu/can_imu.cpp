@@ -13,7 +13,6 @@ using core::StatusCode;
 
 namespace {
 
-constexpr auto kStatusPeriod = std::chrono::seconds(1);
 constexpr auto kReopenPeriod = std::chrono::seconds(1);
 
 }  // namespace
@@ -26,8 +25,8 @@ std::string statusTopicFor(const std::string& topic) {
 
 CanImu::CanImu(const core::ImuDescription& description, CanTransportOpener open,
                std::shared_ptr<core::ClockModel> clock)
-    : description_(description),
-      statusTopic_(statusTopicFor(description.topic)),
+    : StatusThreadDevice(statusTopicFor(description.topic)),
+      description_(description),
       open_(std::move(open)),
       clock_(std::move(clock)),
       protocol_(makeCanImuProtocol(description.can)),
@@ -59,29 +58,6 @@ Status CanImu::configure(core::Bus& bus) {
     spdlog::info("{}: {} on {} (the interface must run at {} bit/s: systemd-networkd's [CAN] BitRate=)", name(),
                  description_.can.protocol, transport_->name(), description_.can.bitrate);
     state_ = DeviceState::Configured;
-    return Status::ok();
-}
-
-Status CanImu::start() {
-    if (state_ != DeviceState::Configured) return Status(StatusCode::Internal, name() + ": start needs configure");
-    stop_ = false;
-    lastFrame_ = std::chrono::steady_clock::now();
-    state_ = DeviceState::Running;
-    thread_ = std::thread([this] { run(); });
-    return Status::ok();
-}
-
-Status CanImu::stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-    if (state_ == DeviceState::Running) {
-        {
-            std::lock_guard lock(statusMutex_);
-            status_.connected = false;
-        }
-        if (bus_) publishStatus(true);
-        state_ = DeviceState::Configured;
-    }
     return Status::ok();
 }
 
@@ -266,20 +242,6 @@ void CanImu::lose(const std::string& why) {
     clock_->reset();
     sampleIndex_.reset();
     publishStatus(true);
-}
-
-void CanImu::publishStatus(bool force) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!force && now - lastStatus_ < kStatusPeriod) return;
-    lastStatus_ = now;
-    auto message = std::make_shared<core::ImuStatus>(status());
-    message->header.stamp = message->header.receiveTime = core::rigNow();
-    bus_->publish({statusTopic_, std::move(message)});
-}
-
-core::ImuStatus CanImu::status() const {
-    std::lock_guard lock(statusMutex_);
-    return status_;
 }
 
 std::map<std::string, uint64_t> CanImu::counters() const {

@@ -16,14 +16,14 @@
 #include "can_imu_protocol.hpp"
 #include "can_transport.hpp"
 #include "livgm/core/clock_model.hpp"
-#include "livgm/drivers/device.hpp"
+#include "livgm/drivers/status_thread_device.hpp"
 
 namespace livgm::drivers::canimu {
 
 // Opens the bus: the real SocketCAN interface on the rig, a fake bus for the simulated twin.
 using CanTransportOpener = std::function<core::Result<std::unique_ptr<CanTransport>>()>;
 
-class CanImu final : public Device {
+class CanImu final : public StatusThreadDevice<core::ImuStatus> {
   public:
     CanImu(const core::ImuDescription& description, CanTransportOpener open,
            std::shared_ptr<core::ClockModel> clock);
@@ -33,44 +33,32 @@ class CanImu final : public Device {
     // Opens the bus once: a missing interface or a kernel without CAN fails here, with a
     // message that says what to check. Later losses reopen on their own.
     core::Status configure(core::Bus& bus) override;
-    core::Status start() override;
-    core::Status stop() override;
-    DeviceState state() const override { return state_.load(); }
     std::map<std::string, uint64_t> counters() const override;
     std::string lastError() const override;
 
-    core::ImuStatus status() const;
-
   private:
     core::Status openBus();
-    void run();
+    void run() override;
+    void beforeRun() override { lastFrame_ = std::chrono::steady_clock::now(); }
     void drain();
     void onDataFrame(const ReceivedCanFrame& received);
     void publishSample(const CanImuChannels& sample);
     // The sample's device time: its place in the sensor's sample count (and a clock pair).
     int64_t sampleTime(const CanImuChannels& sample);
     void lose(const std::string& why);
-    void publishStatus(bool force);
 
     const core::ImuDescription description_;
-    const std::string statusTopic_;
     CanTransportOpener open_;
     std::shared_ptr<core::ClockModel> clock_;
     std::unique_ptr<CanImuProtocol> protocol_;
     const AxisMapping axes_;
     std::unique_ptr<CanTransport> transport_;
-    core::Bus* bus_ = nullptr;
-    std::atomic<DeviceState> state_{DeviceState::Unconfigured};
-    std::atomic<bool> stop_{false};
-    std::thread thread_;
 
     CanBusState busState_;
     std::optional<int64_t> sampleIndex_;  // since the link came up
     uint8_t lastCounter_ = 0;
     int64_t lastSampleNs_ = 0;
-    std::chrono::steady_clock::time_point lastFrame_{}, lastStatus_{}, nextOpen_{};
-    mutable std::mutex statusMutex_;  // guards status_
-    core::ImuStatus status_;
+    std::chrono::steady_clock::time_point lastFrame_{}, nextOpen_{};
 };
 
 // The status topic of an IMU publishing on `topic`: its sibling "status" (/imu/data -> /imu/status).

@@ -7,12 +7,17 @@
 #include "../canimu/can_imu.hpp"
 #include "../canimu/fake_can_bus.hpp"
 #include "../canimu/socketcan_transport.hpp"
+#include "../l515/fake_video_node.hpp"
+#include "../l515/l515_discovery.hpp"
+#include "../l515/l515_stream.hpp"
+#include "../l515/linux_video_device.hpp"
 #include "../livox/livox_lidar.hpp"
 #include "../sim/sim_avia.hpp"
 #include "../sim/sim_camera.hpp"
 #include "../sim/sim_can_imu.hpp"
 #include "../sim/sim_gige_camera.hpp"
 #include "../sim/sim_imu.hpp"
+#include "../sim/sim_l515.hpp"
 #include "../sim/sim_lidar.hpp"
 
 namespace livgm::drivers {
@@ -154,6 +159,37 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
                                                                      clocks->exposureMatcher()));
             continue;
         }
+        if (d.driver == "l515" && mode != DeviceMode::Offline) {
+            if (auto s = needClocks(d.name); !s.isOk()) return s;
+            const l515::StreamKind kind = *l515::streamKindOf(d.encoding);  // the rig file checked it
+            l515::StreamNodeOpener open;
+            if (d.l515.simulated) {
+                // The simulated stream serves its frames on a fake node that only its driver opens.
+                if (auto s = needWorld(d.name); !s.isOk()) return s;
+                const std::string path = "/dev/sim-" + d.name;
+                auto node = l515::FakeVideoNode::create(kind == l515::StreamKind::Color ? l515::l515ColorNodeSpec(path)
+                                                                                       : l515::l515DepthNodeSpec(path));
+                devices.push_back(std::make_unique<sim::SimL515>(d, world, node));
+                open = [node, kind]() -> core::Result<std::unique_ptr<l515::VideoDevice>> {
+                    auto handle = node->open();
+                    if (!handle.isOk()) return handle.status();
+                    return l515::checkL515Node(kind, std::move(handle).value());
+                };
+            } else {
+                open = [settings = d.l515, kind] {
+                    return l515::openL515Node(kind, settings.device, settings.serial, "/sys", "/dev",
+                                              l515::LinuxVideoDevice::open);
+                };
+            }
+            devices.push_back(std::make_unique<l515::L515Stream>(d, std::move(open), clocks->clockFor("v4l2/" + d.name)));
+            continue;
+        }
+        if (d.driver == "l515" && !d.l515.simulated) {
+            return core::Status(core::StatusCode::InvalidInput,
+                                rig.sourceFile + ": camera '" + d.name +
+                                    "' is a real device; offline generation needs every device simulated");
+        }
+        // Offline (and for driver sim), the frames are rendered without the V4L2 layer between.
         if (auto s = needWorld(d.name); !s.isOk()) return s;
         devices.push_back(std::make_unique<sim::SimCamera>(d, world));
     }

@@ -56,10 +56,13 @@ cameras:
     extrinsic: {translation: [0.05, 0, -0.06], rotation_rpy_deg: [0, 0, 0]}
 
   # The RealSense L515, simulated: depth 1024 x 768 (16UC1, mm) up to 9 m and its 1280 x 720
-  # colour camera, both at 30 Hz. (Generating this rig runs slower than real time on 2 cores:
-  # the L515 alone is 51 million rays a second.)
+  # colour camera, both at 30 Hz. Live, each stream's twin serves its frames through a fake V4L2
+  # node in the camera's own units (Z16 in 0.25 mm, YUYV), and the l515 driver reads them as it
+  # reads /dev/videoN on the rig. (Rendering this rig is slower than real time on 2 cores, since
+  # the L515 alone is 51 million rays a second: live, a frame that is more than a period late is
+  # not sent, and `sim world` generates every frame, just not in real time.)
   - name: l515_depth
-    driver: sim
+    driver: l515
     topic_prefix: /l515/depth        # /l515/depth/image_raw, /l515/depth/camera_info
     frame_id: l515_depth
     width: 1024
@@ -69,8 +72,10 @@ cameras:
     max_range_m: 9
     intrinsics: [735.0, 735.0, 512.0, 384.0]   # ~70 x 55 deg
     extrinsic: {translation: [0.08, 0.03, -0.08], rotation_rpy_deg: [0, 0, 0]}
+    l515:
+      simulator: {}
   - name: l515_color
-    driver: sim
+    driver: l515
     topic_prefix: /l515/color        # /l515/color/image_raw, /l515/color/camera_info
     frame_id: l515_color
     width: 1280
@@ -81,3 +86,5 @@ cameras:
     line_time_us: 20
     intrinsics: [900.0, 900.0, 640.0, 360.0]   # ~70 x 43 deg
     extrinsic: {translation: [0.08, 0.045, -0.08], rotation_rpy_deg: [0, 0, 0]}
+    l515:
+      simulator: {}

@@ -97,6 +97,33 @@ TEST(RigDescription, LoadsTheSimulatedRigWithAnL515) {
     EXPECT_EQ(rig->cameras[1].maxRangeM, 9);
     EXPECT_EQ(rig->cameras[2].shutter, "rolling");
     EXPECT_EQ(rig->cameras[2].topicPrefix, "/l515/color");
+    EXPECT_EQ(rig->cameras[1].driver, "l515");
+    EXPECT_TRUE(rig->cameras[1].l515.simulated);
+    EXPECT_EQ(rig->cameras[1].l515.device, "auto");
+}
+
+TEST(RigDescription, AnL515StreamMustBeAModeTheCameraHas) {
+    const std::string head = R"(
+rig: t
+cameras:
+  - name: depth
+    driver: l515
+    intrinsics: [1, 1, 1, 1]
+    rate_hz: 30
+)";
+    EXPECT_NE(errorOf(head + "    width: 800\n    height: 600\n    encoding: 16UC1\n").find("1024x768, 640x480, 320x240"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "    width: 1024\n    height: 768\n    encoding: bayer_rggb8\n").find("16UC1 (depth)"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "    width: 1280\n    height: 720\n    encoding: rgb8\n    l515: {device: video2}\n")
+                  .find("a path under /dev"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "    width: 1280\n    height: 720\n    encoding: rgb8\n    l515: {buffer: 4}\n").find("buffer"),
+              std::string::npos);
+    const auto ok = parseRigDescription(head + "    width: 1280\n    height: 720\n    encoding: rgb8\n    l515: {device: /dev/l515-color, serial: f0000001}\n", "t.yaml");
+    ASSERT_TRUE(ok.isOk()) << ok.status().message();
+    EXPECT_EQ(ok->cameras[0].l515.device, "/dev/l515-color");
+    EXPECT_FALSE(ok->cameras[0].l515.simulated);
 }
 
 TEST(RigDescription, LoadsTheRealAviaRig) {

@@ -127,6 +127,21 @@ struct AravisSettings {
     } simulator;
 };
 
+// One stream of a RealSense L515 through uvcvideo and V4L2 (driver "l515"): the rig file's
+// encoding picks the stream (16UC1 depth, rgb8 colour, mono8 infrared).
+struct L515Settings {
+    // Which node: "auto" (found by USB VID:PID in sysfs, the node that offers the stream's
+    // format) or a path: the udev names of udev/99-livgm.rules (/dev/l515-depth,
+    // /dev/l515-color) or a /dev/videoN.
+    std::string device = "auto";
+    std::string serial;       // "auto" with several L515s: the one with this USB serial
+    uint32_t buffers = 4;     // the mmap ring
+    double lostAfterS = 1;    // no frame this long: the stream is lost and reopened
+    // `simulator:` present: the simulated L515 serves this stream through the V4L2 fake, and
+    // the driver reads it as it reads the real node.
+    bool simulated = false;
+};
+
 struct CameraDescription {
     std::string name;
     std::string driver;
@@ -145,6 +160,7 @@ struct CameraDescription {
     Extrinsic extrinsic;
     Duration timeOffset{0};  // as for LidarDescription
     AravisSettings aravis;   // driver "aravis" only
+    L515Settings l515;       // driver "l515" only
 };
 
 // The analytic world of simulated rigs: a scene and the path the rig walks through it.
