@@ -240,6 +240,7 @@ void L515Stream::run() {
             continue;
         }
         publishStatus(false);
+        threadCpuNs_ = static_cast<uint64_t>(nowNs(CLOCK_THREAD_CPUTIME_ID));
     }
 }
 
@@ -362,7 +363,8 @@ void L515Stream::lose(const std::string& why) {
 std::map<std::string, uint64_t> L515Stream::counters() const {
     const core::CameraStatus s = status();
     return {{"frames", s.frames},         {"buffers", s.completed},      {"error_frames", s.failures},
-            {"short_frames", s.malformed}, {"lost_frames", s.missingFrames}, {"reconnects", s.reconnects}};
+            {"short_frames", s.malformed}, {"lost_frames", s.missingFrames}, {"reconnects", s.reconnects},
+            {"thread_cpu_ms", threadCpuNs_.load() / 1'000'000}};
 }
 
 std::string L515Stream::lastError() const { return status().lastError; }

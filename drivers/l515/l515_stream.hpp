@@ -71,6 +71,7 @@ class L515Stream final : public StatusThreadDevice<core::CameraStatus> {
     SequenceTracker sequence_;
     core::RecyclingPool<core::Image> images_;
     bool warnedUnstamped_ = false;
+    std::atomic<uint64_t> threadCpuNs_{0};  // the I/O thread's CPU time, for the counters
     std::chrono::steady_clock::time_point lastFrame_{}, nextOpen_{}, lastClockPair_{};
 };
 

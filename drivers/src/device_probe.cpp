@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/drivers/device_probe.hpp"
 
+#include "../l515/l515_discovery.hpp"
+#include "../l515/linux_video_device.hpp"
+
 #include <arv.h>
 #include <net/if.h>
 #include <unistd.h>
@@ -109,6 +112,18 @@ ProbeResult probeCamera(const core::CameraDescription& d) {
                       ": check its USB3 cable (a USB2 port will not do), or the GigE link; arv-tool-0.8 lists what Aravis sees");
 }
 
+// An L515 stream: its node found (by USB id, or the path named) and offering the stream's
+// format. It asks the node (QUERYCAP, ENUM_FMT) without setting a format or streaming.
+ProbeResult probeL515(const core::CameraDescription& d) {
+    const std::string check = "camera " + d.name;
+    if (d.l515.simulated) return result(check, Level::Skipped, "simulated: the recorder starts it");
+    const auto kind = l515::streamKindOf(d.encoding);
+    if (!kind) return result(check, Level::Failed, "encoding " + d.encoding + " is no L515 stream");
+    auto node = l515::openL515Node(*kind, d.l515.device, d.l515.serial, "/sys", "/dev", l515::LinuxVideoDevice::open);
+    if (!node.isOk()) return result(check, Level::Failed, node.status().message());
+    return result(check, Level::Ok, std::string(l515::toString(*kind)) + " stream on " + node.value()->path());
+}
+
 ProbeResult probeCan(const core::ImuDescription& d) {
     const std::string check = "imu " + d.name;
     if (d.can.simulated) return result(check, Level::Skipped, "simulated: the recorder starts it");
@@ -149,7 +164,7 @@ std::vector<ProbeResult> probeRigDevices(const core::RigDescription& rig, std::c
         if (d.driver == "canimu") results.push_back(probeCan(d));
         else results.push_back(result("imu " + d.name, Level::Skipped, "simulated: the recorder measures it"));
     }
-    for (const auto& d : rig.cameras) results.push_back(probeCamera(d));
+    for (const auto& d : rig.cameras) results.push_back(d.driver == "l515" ? probeL515(d) : probeCamera(d));
     if (rig.sync.enabled) {
         if (rig.sync.gpioChip == "fake") {
             results.push_back(result("gpio", Level::Skipped, "a fake chip in the process"));

@@ -54,6 +54,12 @@ rc=$?
 check "a disk that cannot hold the wanted minutes fails (exit $rc)" test $rc -eq 1
 check "--json says so, check by check" \
     holds "$(json 'j.healthy === false && j.checks.find(c => c.check === "storage").level === "FAIL" && j.checks.find(c => c.check === "lidar avia").level === "ok"' <"$work/full.json")"
+# The real L515 rig on a machine without the camera: each stream says what to check.
+"$livgm" doctor --rig "$src/hw/rigs/l515.yaml" --out "$work" >"$work/l515.out" 2>&1
+rc=$?
+check "the L515 rig without an L515 is not ready (exit $rc)" test $rc -eq 1
+check "... its depth stream says where it looked and what to run" \
+    grep -q "^FAIL  camera l515_depth no L515 depth node under /sys/class/video4linux: .*lsusb -d 8086:0b64" "$work/l515.out"
 "$livgm" doctor --rig "$work/missing.yaml" >/dev/null 2>&1
 rc=$?
 check "a missing rig file is bad input (exit $rc)" test $rc -eq 2

@@ -126,6 +126,19 @@ cameras:
     EXPECT_FALSE(ok->cameras[0].l515.simulated);
 }
 
+TEST(RigDescription, LoadsTheRealL515Rig) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/l515.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    ASSERT_EQ(rig->cameras.size(), 2u);
+    EXPECT_EQ(rig->cameras[0].driver, "l515");
+    EXPECT_EQ(rig->cameras[0].encoding, "16UC1");
+    EXPECT_EQ(rig->cameras[1].encoding, "rgb8");
+    EXPECT_FALSE(rig->cameras[0].l515.simulated);
+    EXPECT_EQ(rig->imus[0].can.interface, "can0");
+    EXPECT_EQ(rig->imus[0].can.bitrate, 1000000u);
+    EXPECT_FALSE(rig->hasWorld);
+}
+
 TEST(RigDescription, LoadsTheRealAviaRig) {
     const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/avia.yaml");
     ASSERT_TRUE(rig.isOk()) << rig.status().message();
