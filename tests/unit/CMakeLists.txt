@@ -25,7 +25,7 @@ livgm_unit_tests(livgm_drivers_tests
             drivers/livox_protocol_test.cpp drivers/camera_pixel_format_test.cpp drivers/camera_usb_link_test.cpp
             drivers/sim_devices_test.cpp drivers/sim_world_sensors_test.cpp drivers/can_imu_test.cpp
             drivers/l515_test.cpp
-    LIBS livgm_drivers livgm_sync livgm_sim Eigen3::Eigen PkgConfig::LIBUSB livgm_opencv)
+    LIBS livgm_drivers livgm_sync livgm_sim livgm_recorder Eigen3::Eigen PkgConfig::LIBUSB livgm_opencv)
 
 livgm_unit_tests(livgm_sync_tests
     SOURCES sync/edge_generator_test.cpp sync/gpio_test.cpp sync/min_delay_clock_test.cpp

@@ -18,6 +18,8 @@
 #include "../../../drivers/l515/l515_formats.hpp"
 #include "../../../drivers/l515/l515_stream.hpp"
 #include "../../../drivers/sim/sim_l515.hpp"
+#include "livgm/recorder/log_summary.hpp"
+#include "livgm/recorder/recorder.hpp"
 #include "livgm/sync/min_delay_clock.hpp"
 
 namespace livgm::drivers::l515 {
@@ -527,6 +529,64 @@ TEST(L515Driver, PublishesColourAsRgb8StampedAtTheMiddleRow) {
     // Start of frame + half of 540 rows x 20 us = + 5.4 ms.
     const double offsetUs = (image.header.stamp.nanoseconds() - (start + realtimeMinusMonotonicNs())) * 1e-3;
     EXPECT_NEAR(offsetUs, 5400, 200);
+}
+
+TEST(L515Driver, ItsFaultsAreEventsOfItsDeviceInTheLogSummary) {
+    // The driver's status topic through the recorder into a file, read back as `livgm log info` does.
+    const fs::path dir = fs::temp_directory_path() / ("livgm-l515-log-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    auto node = FakeVideoNode::create(l515DepthNodeSpec("/dev/video2"));
+    core::Bus bus;
+    recorder::RecorderOptions options;
+    options.directory = dir.string();
+    auto recorder = recorder::Recorder::open(options, bus.subscribe("recorder", 10000));
+    ASSERT_TRUE(recorder.isOk()) << recorder.status().message();
+    recorder.value()->start();
+    {
+        core::CameraDescription d = depthStream();
+        d.l515.lostAfterS = 10;  // no stall while the test waits for the status of each second
+        L515Stream driver(d, [node]() { return node->open(); }, std::make_shared<sync::MinDelayClock>());
+        ASSERT_TRUE(driver.configure(bus).isOk());
+        ASSERT_TRUE(driver.start().isOk());
+        const auto waitFor = [&](const std::function<bool(const core::CameraStatus&)>& condition) {
+            for (int i = 0; i < 1500 && !condition(driver.status()); ++i) std::this_thread::sleep_for(2ms);
+            return condition(driver.status());
+        };
+        const auto good = depthFrame(320, 240, 4000);
+        const std::vector<uint8_t> cut(good.begin(), good.begin() + 5000);
+        const auto sendWhenStreaming = [&](const std::vector<uint8_t>& bytes, bool corrupt) {
+            for (int i = 0; i < 500 && !node->streaming(); ++i) std::this_thread::sleep_for(2ms);
+            return node->deliver(bytes.data(), bytes.size(), monotonicNowNs(), corrupt);
+        };
+        ASSERT_EQ(sendWhenStreaming(good, false), FakeVideoNode::Delivery::Delivered);
+        ASSERT_TRUE(waitFor([](const auto& s) { return s.frames == 1; }));
+        std::this_thread::sleep_for(1100ms);  // a status a second: the next one carries the faults
+        ASSERT_EQ(sendWhenStreaming(good, true), FakeVideoNode::Delivery::Delivered);
+        ASSERT_EQ(sendWhenStreaming(cut, false), FakeVideoNode::Delivery::Delivered);
+        ASSERT_TRUE(waitFor([](const auto& s) { return s.completed == 3; }));
+        std::this_thread::sleep_for(1100ms);
+        node->unplug();
+        ASSERT_TRUE(waitFor([](const auto& s) { return !s.connected; }));
+        node->replug();
+        ASSERT_TRUE(waitFor([](const auto& s) { return s.connected && s.reconnects == 1; }));
+        (void)driver.stop();
+    }
+    bus.close();
+    ASSERT_TRUE(recorder.value()->finish().isOk());
+    const auto summary = recorder::summarizeLog((dir / "log_000.mcap").string());
+    const auto device = std::find_if(summary.devices.begin(), summary.devices.end(),
+                                     [](const auto& d) { return d.topic == "/l515/depth/status"; });
+    ASSERT_NE(device, summary.devices.end());
+    EXPECT_EQ(device->kind, "camera");
+    EXPECT_EQ(device->reconnects, 1u);
+    EXPECT_EQ(device->failedFrames, 2u) << "uvcvideo flags the short frame too";
+    std::string events;
+    for (const auto& e : device->events) events += e.what + "\n";
+    EXPECT_NE(events.find("2 frames failed"), std::string::npos) << events;
+    EXPECT_NE(events.find("CAMERA LOST: /dev/video2 vanished"), std::string::npos) << events;
+    EXPECT_NE(events.rfind("connected\n"), events.find("connected\n")) << "connected again after the loss:\n" << events;
+    fs::remove_all(dir);
 }
 
 TEST(SimL515, ServesTheWorldThroughTheFakeNodeToTheDriver) {
