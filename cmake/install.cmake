@@ -44,9 +44,10 @@ set(CPACK_PACKAGE_VENDOR "LIV-GaussMap rig stack")
 set(CPACK_PACKAGE_CONTACT "LIV-GaussMap rig stack developers <livgm@example.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Handheld LiDAR-inertial-visual rig: drivers, sync, recorder, mapping")
 # CPack puts the summary on the first line and indents these.
-set(CPACK_PACKAGE_DESCRIPTION "Drivers for the Livox Avia, Aravis cameras and a CAN IMU, the GPIO trigger
-and PTP sync service, an MCAP recorder, LiDAR-inertial odometry and a
-Gaussian map trainer, as systemd services for the rig.")
+set(CPACK_PACKAGE_DESCRIPTION "Drivers for the Livox Avia, Aravis cameras, the RealSense L515 (V4L2)
+and a CAN IMU, the GPIO trigger and PTP sync service, an MCAP recorder,
+LiDAR-inertial odometry and a Gaussian map trainer, as systemd services
+for the rig.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # livgm_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
