@@ -9,11 +9,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-include(cmake/compiler_options.cmake)
-include(cmake/dependencies.cmake)
-
 option(LIVGM_BUILD_TESTS "Build the GoogleTest suites and register them with ctest" ON)
 option(LIVGM_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+include(cmake/compiler_options.cmake)
+include(cmake/dependencies.cmake)
 
 add_subdirectory(core)
 add_subdirectory(sim)

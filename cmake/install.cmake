@@ -51,7 +51,13 @@ for the rig.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # livgm_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Depends from dpkg-shlibdeps; a cross build passes the result itself (LIVGM_DEB_DEPENDS, from
+# scripts/cross-build), since the host's dpkg database knows no package of the target's libraries.
+if(LIVGM_DEB_DEPENDS)
+    set(CPACK_DEBIAN_PACKAGE_DEPENDS "${LIVGM_DEB_DEPENDS}")
+else()
+    set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+endif()
 set(CPACK_STRIP_FILES ON)  # the release build keeps its debug info; the package does not
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "linuxptp, gpiod")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA "${CMAKE_CURRENT_SOURCE_DIR}/cmake/debian/postinst;${CMAKE_CURRENT_SOURCE_DIR}/cmake/debian/postrm")

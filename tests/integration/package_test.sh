@@ -57,6 +57,15 @@ check "the installed livgm runs (--help)" grep -q "record" <<<"$out"
 out=$("$root/usr/bin/livgm" sim world --help 2>&1)
 check "the installed livgm finds its scenes in /usr/share/livgm" grep -q "box_room, corridor, courtyard, room, street" <<<"$out"
 
+# The arm64 toolchain file without its tree: the error says how to make it (the cross build
+# itself, scripts/cross-build arm64, takes 11 minutes and is its own command).
+cmake -S "$src" -B "$work/cross" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$src/cmake/toolchains/aarch64-linux-gnu.cmake" \
+    -DLIVGM_ARM64_SYSROOT="$work/no-tree" >"$work/cross.log" 2>&1
+rc=$?
+check "the arm64 toolchain without its tree fails (exit $rc)" test $rc -ne 0
+check "... and names scripts/cross-build arm64" \
+    grep -q "no arm64 tree at $work/no-tree: run scripts/cross-build arm64" <(tr -s ' \n' ' ' <"$work/cross.log")
+
 if command -v lintian >/dev/null; then
     lintian --no-tag-display-limit "$deb" >"$work/lintian.out" 2>&1
     echo "lintian: $(grep -c '^E:' "$work/lintian.out") errors, $(grep -c '^W:' "$work/lintian.out") warnings"
