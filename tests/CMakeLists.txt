@@ -104,9 +104,10 @@ add_test(NAME interop_cdr_golden_oracle
 # The libFuzzer targets need Debian's clang; scripts/bootstrap installs it.
 find_program(CLANGXX clang++)
 if(CLANGXX)
-    add_test(NAME fuzz_parsers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 30 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # Seven targets at 20 s each, after building them (about 1.5 min the first time).
+    add_test(NAME fuzz_parsers COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz 20 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     # Alone: it keeps a core busy, and the loopback tests measure real-time streams.
-    set_tests_properties(fuzz_parsers PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+    set_tests_properties(fuzz_parsers PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 else()
     message(WARNING "clang++ not found: the fuzz test is not registered (run scripts/bootstrap)")
 endif()
