@@ -246,6 +246,14 @@ Status McapWriter::flushChunk() {
     }
 }
 
+Status McapWriter::writeBuiltChunks() {
+    if (!pipeline_) return Status::ok();
+    while (auto job = pipeline_->takeOldest(false)) {
+        if (Status s = writeChunk(*job); !s.isOk()) return s;
+    }
+    return Status::ok();
+}
+
 Status McapWriter::writeChunk(ChunkJob& job) {
     if (!job.status.isOk()) {
         lostMessages_ += job.messages;

@@ -190,6 +190,7 @@ void Recorder::run() {
         if (s.isOk() && writer_.openChunkBytes() > 0 && now - chunkOpened >= options_.maxChunkAge) {
             s = writer_.flushChunk();
         }
+        if (s.isOk()) s = writer_.writeBuiltChunks();
         if (s.isOk() && now - lastSpaceCheck_ >= kSpaceCheckPeriod) s = checkFreeSpace();
         if (!s.isOk()) stopWriting(s.message(), s);
     }

@@ -62,7 +62,9 @@ for delay in 2.6 3.9 5.3; do
         check "kill -9 after ${delay} s: every message of the complete chunks is back ($got of $readable)" test "$got" -eq "$readable"
         last_ns=$("$livgm" log info --json "$out/recovered.mcap" | json 'j.topics.find(t => t.topic === "/imu/data").last_stamp_ns')
         lost_ms=$(( (killed_ns - last_ns) / 1000000 ))
-        check "kill -9 after ${delay} s: at most the last ~1 s is lost (${lost_ms} ms)" test "$lost_ms" -le 1600
+        # 250 ms chunks written once compressed: bench/kill_loss.sh finds at most 0.3 s; the
+        # bound leaves room for a loaded test machine.
+        check "kill -9 after ${delay} s: at most the last ~0.5 s is lost (${lost_ms} ms)" test "$lost_ms" -le 800
     else
         check "kill -9 after ${delay} s: the recovered file reads in @mcap/core ($(cat "$out/check.err"))" false
     fi

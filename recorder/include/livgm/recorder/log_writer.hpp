@@ -40,6 +40,7 @@ class LogWriter {
     // Into the current file only.
     core::Status addMetadata(const MetadataRecord& m) { return writer_->addMetadata(m); }
     core::Status flushChunk() { return writer_->flushChunk(); }
+    core::Status writeBuiltChunks() { return writer_->writeBuiltChunks(); }
     size_t openChunkBytes() const { return writer_->openChunkBytes(); }
     core::Status close() { return writer_->close(); }
 

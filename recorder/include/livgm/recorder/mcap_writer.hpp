@@ -70,6 +70,9 @@ class McapWriter {
 
     // Closes the open chunk (compresses it and writes it with its message indexes).
     core::Status flushChunk();
+    // Writes the chunks that compression has finished, in order, without waiting for the rest:
+    // a chunk is on its way to the disk as soon as it is built, not when the next one closes.
+    core::Status writeBuiltChunks();
     // Bytes of messages waiting in the open chunk.
     size_t openChunkBytes() const;
 

@@ -29,8 +29,9 @@ struct RecorderOptions {
     std::string directory;  // the session folder; files are log_000.mcap, log_001.mcap, ...
     McapWriterOptions mcap;
     std::vector<MetadataRecord> metadata;  // written into every file
-    // A chunk still open after this long is written anyway: it bounds what a crash can lose.
-    core::Duration maxChunkAge = std::chrono::seconds(1);
+    // A chunk still open after this long is written anyway: with chunks written as soon as they
+    // are compressed, it bounds what a crash can lose (bench/kill_loss.sh measures the bound).
+    core::Duration maxChunkAge = std::chrono::milliseconds(250);
     // Split: a new file once the current one holds this many bytes or spans this long (by
     // receive time). 0: no limit.
     uint64_t maxFileBytes = 0;
