@@ -148,6 +148,8 @@ int main(int argc, char** argv) {
     app.add_option("--fsync", fsync, "chunk, close or never (livgm record --fsync)");
     app.add_option("--seconds", seconds, "How long to run");
     app.add_option("--rate-x", rateX, "paced: multiple of the full rig's rate");
+    int zstdLevel = recorder::McapWriterOptions{}.zstdLevel;
+    app.add_option("--zstd-level", zstdLevel, "zstd's level (negative: its fast levels)")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     core::keepLargeBuffersInHeap();  // as livgm does
     spdlog::set_level(spdlog::level::warn);
@@ -164,6 +166,7 @@ int main(int argc, char** argv) {
         std::cerr << "--compression: not one of none, zstd, lz4\n";
         return 2;
     }
+    options.mcap.zstdLevel = zstdLevel;
     if (!recorder::syncPolicyFromName(fsync, options.mcap.sync)) {
         std::cerr << "--fsync: not one of chunk, close, never\n";
         return 2;
