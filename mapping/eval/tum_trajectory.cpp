@@ -13,6 +13,10 @@ namespace livgm::mapping {
 using core::Status;
 using core::StatusCode;
 
+namespace {
+constexpr double kLargestTimeS = 4e9;
+}  // namespace
+
 core::Result<Trajectory> readTumTrajectory(const std::string& path) {
     std::ifstream in(path);
     if (!in) return Status(StatusCode::NotFound, "cannot open " + path);
@@ -33,6 +37,12 @@ core::Result<Trajectory> readTumTrajectory(const std::string& path) {
                           where +
                               "not a pose: the numbers are not finite or the quaternion is not "
                               "of unit length");
+        }
+        // Nanoseconds in 64 bits, with room for the differences between two stamps.
+        if (std::abs(t) > kLargestTimeS) {
+            return Status(StatusCode::InvalidInput,
+                          where + "time " + std::to_string(t) +
+                              " s is out of range: TUM times are seconds, within +-4e9 (since the epoch or the session start)");
         }
         StampedPose p;
         p.stampNs = std::llround(t * 1e9);

@@ -112,6 +112,14 @@ TEST(TumTrajectory, RoundTripsAndNamesTheLineOfABadPose) {
     ASSERT_FALSE(bad.isOk());
     EXPECT_NE(bad.status().message().find("bad.tum:3:"), std::string::npos)
         << bad.status().message();
+
+    // Found by tum_fuzz: a time past 64-bit nanoseconds became INT64_MIN, and the differences
+    // between stamps then overflowed. It is an error that names the line.
+    std::ofstream(dir / "huge.tum") << "1.0 0 0 0 0 0 0 1\n7e76 0 0 0 0 0 0 1\n";
+    const auto huge = readTumTrajectory((dir / "huge.tum").string());
+    ASSERT_FALSE(huge.isOk());
+    EXPECT_NE(huge.status().message().find("huge.tum:2: time"), std::string::npos) << huge.status().message();
+    EXPECT_NE(huge.status().message().find("out of range"), std::string::npos);
 }
 
 }  // namespace livgm::mapping
