@@ -121,6 +121,18 @@ Result<std::vector<uint8_t>> decompress(const std::string& name, std::span<const
         return std::vector<uint8_t>(data.begin(), data.end());
     }
     if (name == "zstd") {
+        // Check the size against the frame's own before allocating it: a damaged header could
+        // otherwise ask for gigabytes (found by mcap_reader_fuzz).
+        const unsigned long long declared = ZSTD_getFrameContentSize(data.data(), data.size());
+        if (declared == ZSTD_CONTENTSIZE_ERROR) return Status(StatusCode::Corrupt, "zstd chunk is not a zstd frame");
+        if (declared != ZSTD_CONTENTSIZE_UNKNOWN && declared != uncompressedSize) {
+            return Status(StatusCode::Corrupt, "zstd chunk holds " + std::to_string(declared) +
+                                                   " bytes, the chunk header says " + std::to_string(uncompressedSize));
+        }
+        if (declared == ZSTD_CONTENTSIZE_UNKNOWN && uncompressedSize > data.size() * 1024 + (1u << 20)) {
+            return Status(StatusCode::Corrupt, "zstd chunk of unknown size claims " + std::to_string(uncompressedSize) +
+                                                   " bytes from " + std::to_string(data.size()));
+        }
         std::vector<uint8_t> out(uncompressedSize);
         const size_t n = ZSTD_decompress(out.data(), out.size(), data.data(), data.size());
         if (ZSTD_isError(n) || n != uncompressedSize) {
@@ -130,7 +142,14 @@ Result<std::vector<uint8_t>> decompress(const std::string& name, std::span<const
         }
         return out;
     }
-    if (name == "lz4") return decompressLz4Frame(data, uncompressedSize);
+    if (name == "lz4") {
+        // lz4 cannot expand data more than about 255 times.
+        if (uncompressedSize > data.size() * 256 + (1u << 16)) {
+            return Status(StatusCode::Corrupt, "lz4 chunk claims " + std::to_string(uncompressedSize) +
+                                                   " bytes from " + std::to_string(data.size()) + ", more than lz4 can hold");
+        }
+        return decompressLz4Frame(data, uncompressedSize);
+    }
     return Status(StatusCode::Corrupt,
                   "chunk uses compression '" + name +
                       "', which this reader does not know (zstd, lz4 or none)");
