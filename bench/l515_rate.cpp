@@ -28,12 +28,6 @@ using namespace livgm::drivers::l515;
 
 namespace {
 
-int64_t nowNs(clockid_t clock) {
-    timespec t{};
-    clock_gettime(clock, &t);
-    return int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
-
 struct Stream {
     core::CameraDescription description;
     std::shared_ptr<FakeVideoNode> node;
@@ -84,7 +78,7 @@ std::vector<uint8_t> frameFor(StreamKind kind, uint32_t w, uint32_t h, uint32_t 
 // Delivers a stream's frame on its 30 Hz grid until `running` goes false.
 void serve(Stream& s, const std::atomic<bool>& running) {
     const int64_t period = 33'333'333;
-    int64_t next = (nowNs(CLOCK_MONOTONIC) / period + 1) * period;
+    int64_t next = (core::clockNowNs(CLOCK_MONOTONIC) / period + 1) * period;
     while (running) {
         const timespec at{static_cast<time_t>(next / 1'000'000'000), static_cast<long>(next % 1'000'000'000)};
         clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, nullptr);
@@ -117,9 +111,9 @@ double bareReader(Stream& s, double seconds, uint64_t& frames) {
     int type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     d->ioctl(VIDIOC_STREAMON, &type);
     std::vector<uint8_t> copy(f.fmt.pix.sizeimage);
-    const double cpuBefore = nowNs(CLOCK_THREAD_CPUTIME_ID) * 1e-9;
-    const int64_t end = nowNs(CLOCK_MONOTONIC) + static_cast<int64_t>(seconds * 1e9);
-    while (nowNs(CLOCK_MONOTONIC) < end) {
+    const double cpuBefore = core::clockNowNs(CLOCK_THREAD_CPUTIME_ID) * 1e-9;
+    const int64_t end = core::clockNowNs(CLOCK_MONOTONIC) + static_cast<int64_t>(seconds * 1e9);
+    while (core::clockNowNs(CLOCK_MONOTONIC) < end) {
         if (!(d->poll(POLLIN, 20) & POLLIN)) continue;
         v4l2_buffer b{};
         b.type = V4L2_BUF_TYPE_VIDEO_CAPTURE, b.memory = V4L2_MEMORY_MMAP;
@@ -129,7 +123,7 @@ double bareReader(Stream& s, double seconds, uint64_t& frames) {
             d->ioctl(VIDIOC_QBUF, &b);
         }
     }
-    return nowNs(CLOCK_THREAD_CPUTIME_ID) * 1e-9 - cpuBefore;
+    return core::clockNowNs(CLOCK_THREAD_CPUTIME_ID) * 1e-9 - cpuBefore;
 }
 
 }  // namespace

@@ -5,10 +5,12 @@
 
 namespace livgm::core {
 
-Stamp rigNow() {
+int64_t clockNowNs(clockid_t clock) {
     timespec ts{};
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return Stamp::fromNanoseconds(static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec);
+    clock_gettime(clock, &ts);
+    return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
+
+Stamp rigNow() { return Stamp::fromNanoseconds(clockNowNs(CLOCK_REALTIME)); }
 
 }  // namespace livgm::core

@@ -21,12 +21,6 @@ namespace {
 constexpr auto kReopenPeriod = std::chrono::seconds(1);
 constexpr auto kClockPairPeriod = std::chrono::milliseconds(100);
 
-int64_t nowNs(clockid_t clock) {
-    timespec t{};
-    clock_gettime(clock, &t);
-    return int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
-
 std::string ioctlFailure(const VideoDevice& node, const char* call, int error) {
     std::string hint;
     if (error == EBUSY) hint = ": another program streams from this node (check `fuser " + node.path() + "`)";
@@ -182,8 +176,8 @@ void L515Stream::beforeRun() {
 
 void L515Stream::observeClocks() {
     // The realtime read after the monotonic one is late, never early: the model's kind of pair.
-    const int64_t monotonic = nowNs(CLOCK_MONOTONIC);
-    clock_->observe(monotonic, core::Stamp::fromNanoseconds(nowNs(CLOCK_REALTIME)));
+    const int64_t monotonic = core::clockNowNs(CLOCK_MONOTONIC);
+    clock_->observe(monotonic, core::Stamp::fromNanoseconds(core::clockNowNs(CLOCK_REALTIME)));
     lastClockPair_ = std::chrono::steady_clock::now();
 }
 
@@ -240,7 +234,7 @@ void L515Stream::run() {
             continue;
         }
         publishStatus(false);
-        threadCpuNs_ = static_cast<uint64_t>(nowNs(CLOCK_THREAD_CPUTIME_ID));
+        threadCpuNs_ = static_cast<uint64_t>(core::clockNowNs(CLOCK_THREAD_CPUTIME_ID));
     }
 }
 
@@ -292,11 +286,10 @@ void L515Stream::publishFrame(const v4l2_buffer& b, const BufferVerdict& verdict
         warnedUnstamped_ = true;
         spdlog::warn("{}: {} gives no CLOCK_MONOTONIC buffer times; frames take their dequeue time", name(), node_->path());
     }
-    // The stamp is the frame's middle: a rolling shutter reads its rows over height x line
-    // time, from the start (SOE, uvcvideo's) or up to the end (EOF) of the buffer's time.
-    const auto halfReadout = core::Duration(static_cast<int64_t>(
-        description_.shutter == "rolling" ? description_.height * description_.lineTimeUs * 500.0 : 0.0));
-    stamp = verdict.startOfFrame ? stamp + halfReadout : stamp - halfReadout;
+    // The stamp is the frame's middle row: the buffer's time is its start (SOE, uvcvideo's) or
+    // its end (EOF).
+    const core::Duration toMiddle = halfReadout(description_);
+    stamp = verdict.startOfFrame ? stamp + toMiddle : stamp - toMiddle;
 
     auto image = images_.acquire();
     image->header.stamp = stamp;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "sim_l515.hpp"
 
-#include <time.h>
+#include "livgm/drivers/camera_info.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -53,14 +53,9 @@ void SimL515::produce(core::Stamp stamp) {
     const std::vector<uint8_t> bytes = frameBytes(stamp);
     // uvcvideo stamps the start of the frame on CLOCK_MONOTONIC; the rendered stamp is the
     // frame's middle (a rolling shutter's middle row).
-    const double halfReadoutNs =
-        description_.shutter == "rolling" ? description_.height * description_.lineTimeUs * 500.0 : 0.0;
-    timespec mono{}, real{};
-    clock_gettime(CLOCK_MONOTONIC, &mono);
-    clock_gettime(CLOCK_REALTIME, &real);
-    const int64_t realMinusMono =
-        (int64_t{real.tv_sec} - mono.tv_sec) * 1'000'000'000 + (int64_t{real.tv_nsec} - mono.tv_nsec);
-    const int64_t startNs = stamp.nanoseconds() - static_cast<int64_t>(halfReadoutNs) - realMinusMono;
+    const int64_t monotonic = core::clockNowNs(CLOCK_MONOTONIC);
+    const int64_t realMinusMono = core::clockNowNs(CLOCK_REALTIME) - monotonic;
+    const int64_t startNs = (stamp - halfReadout(description_)).nanoseconds() - realMinusMono;
     const auto delivered = node_->deliver(bytes.data(), bytes.size(), startNs);
     if (delivered == l515::FakeVideoNode::Delivery::Delivered) ++frames_;
     if (delivered == l515::FakeVideoNode::Delivery::Lost) ++lost_;

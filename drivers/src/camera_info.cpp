@@ -17,4 +17,9 @@ core::CameraInfo cameraInfoOf(const core::CameraDescription& camera) {
     return info;
 }
 
+core::Duration halfReadout(const core::CameraDescription& camera) {
+    if (camera.shutter != "rolling") return core::Duration(0);
+    return core::Duration(static_cast<int64_t>(camera.height * camera.lineTimeUs * 500.0));
+}
+
 }  // namespace livgm::drivers

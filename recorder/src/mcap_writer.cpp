@@ -237,18 +237,19 @@ Status McapWriter::flushChunk() {
         open_ = std::make_unique<ChunkJob>();
         open_->records.reserve(options_.chunkSize + options_.chunkSize / 4);
     }
-    // Write what is built; wait only when too many chunks are waiting (memory stays bounded).
-    const size_t maxWaiting = static_cast<size_t>(options_.compressionThreads) + 1;
-    for (;;) {
-        auto job = pipeline_->takeOldest(pipeline_->inFlight() > maxWaiting);
-        if (!job) return Status::ok();
-        if (Status s = writeChunk(*job); !s.isOk()) return s;
-    }
+    // Wait only when too many chunks are waiting (memory stays bounded).
+    return writeChunksInOrder(static_cast<size_t>(options_.compressionThreads) + 1);
 }
 
 Status McapWriter::writeBuiltChunks() {
     if (!pipeline_) return Status::ok();
-    while (auto job = pipeline_->takeOldest(false)) {
+    return writeChunksInOrder(SIZE_MAX);
+}
+
+Status McapWriter::writeChunksInOrder(size_t maxWaiting) {
+    // The oldest chunk first, as soon as it is built; waiting for it only while more than
+    // maxWaiting chunks are in the pipeline.
+    while (auto job = pipeline_->takeOldest(pipeline_->inFlight() > maxWaiting)) {
         if (Status s = writeChunk(*job); !s.isOk()) return s;
     }
     return Status::ok();

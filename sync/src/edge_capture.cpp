@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/sync/edge_capture.hpp"
+#include "livgm/core/stamp.hpp"
 
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -7,7 +8,6 @@
 
 #include <ctime>
 
-#include "clock_read.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -54,8 +54,8 @@ std::string EdgeCapture::lastError() const {
 void EdgeCapture::observeClocks() {
     if (kernelClock_ == CLOCK_REALTIME) return;  // a kernel before 5.7 stamps in rig time already
     // The realtime read after the monotonic one is late, never early: the model's kind of pair.
-    const int64_t kernel = nowNs(kernelClock_);
-    const int64_t rig = nowNs(CLOCK_REALTIME);
+    const int64_t kernel = core::clockNowNs(kernelClock_);
+    const int64_t rig = core::clockNowNs(CLOCK_REALTIME);
     eventClock_->observe(kernel, core::Stamp::fromNanoseconds(rig));
 }
 
@@ -63,10 +63,10 @@ void EdgeCapture::run() {
     std::vector<pollfd> fds;
     for (const auto& w : watched_) fds.push_back({w.events->fd(), POLLIN, 0});
     fds.push_back({wakeFd_, POLLIN, 0});
-    int64_t lastPair = nowNs(CLOCK_MONOTONIC);
+    int64_t lastPair = core::clockNowNs(CLOCK_MONOTONIC);
     while (!stop_) {
         const int rc = poll(fds.data(), fds.size(), 100);
-        if (nowNs(CLOCK_MONOTONIC) - lastPair >= 100'000'000) observeClocks(), lastPair = nowNs(CLOCK_MONOTONIC);
+        if (core::clockNowNs(CLOCK_MONOTONIC) - lastPair >= 100'000'000) observeClocks(), lastPair = core::clockNowNs(CLOCK_MONOTONIC);
         if (rc <= 0) continue;
         for (size_t i = 0; i < watched_.size(); ++i) {
             if (!(fds[i].revents & POLLIN)) continue;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/sync/edge_generator.hpp"
+#include "livgm/core/stamp.hpp"
 
 #include <pthread.h>
 #include <sys/prctl.h>
@@ -10,13 +11,12 @@
 
 #include <spdlog/spdlog.h>
 
-#include "clock_read.hpp"
 #include "livgm/sync/nmea.hpp"
 
 namespace livgm::sync {
 namespace {
 
-int64_t realtimeNs() { return nowNs(CLOCK_REALTIME); }
+int64_t realtimeNs() { return core::clockNowNs(CLOCK_REALTIME); }
 
 void sleepUntil(int64_t rigNs) {
     const timespec ts{static_cast<time_t>(rigNs / 1'000'000'000), static_cast<long>(rigNs % 1'000'000'000)};

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/sync/fake_gpio_chip.hpp"
+#include "livgm/core/stamp.hpp"
 
 #include <fcntl.h>
 #include <linux/gpio.h>
@@ -7,7 +8,6 @@
 
 #include <ctime>
 
-#include "clock_read.hpp"
 #include <optional>
 
 namespace livgm::sync {
@@ -113,7 +113,7 @@ std::vector<Toggle> FakeGpioChip::toggles(unsigned offset) const {
 }
 
 void FakeGpioChip::toggled(unsigned offset, bool high) {
-    const Toggle toggle{nowNs(CLOCK_REALTIME), nowNs(CLOCK_MONOTONIC), high};
+    const Toggle toggle{core::clockNowNs(CLOCK_REALTIME), core::clockNowNs(CLOCK_MONOTONIC), high};
     std::function<void(unsigned, const Toggle&)> listener;
     std::optional<unsigned> wiredTo;
     {

@@ -28,17 +28,11 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-int64_t monotonicNowNs() {
-    timespec t{};
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
-}
+int64_t monotonicNowNs() { return core::clockNowNs(CLOCK_MONOTONIC); }
 
 int64_t realtimeMinusMonotonicNs() {
-    timespec m{}, r{};
-    clock_gettime(CLOCK_MONOTONIC, &m);
-    clock_gettime(CLOCK_REALTIME, &r);
-    return (int64_t{r.tv_sec} - m.tv_sec) * 1'000'000'000 + (int64_t{r.tv_nsec} - m.tv_nsec);
+    const int64_t monotonic = core::clockNowNs(CLOCK_MONOTONIC);
+    return core::clockNowNs(CLOCK_REALTIME) - monotonic;
 }
 
 v4l2_format pixFormat(uint32_t fourcc, uint32_t w, uint32_t h) {

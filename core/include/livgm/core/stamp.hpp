@@ -5,6 +5,7 @@
 #include <chrono>
 #include <compare>
 #include <cstdint>
+#include <ctime>
 
 namespace livgm::core {
 
@@ -46,6 +47,9 @@ class Stamp {
 
 // The rig clock now (CLOCK_REALTIME). Receive times of every message come from here.
 Stamp rigNow();
+// One read of any clock in nanoseconds: CLOCK_MONOTONIC for the kernel's event and buffer
+// times (GPIO, V4L2), CLOCK_THREAD_CPUTIME_ID for a thread's CPU time.
+int64_t clockNowNs(clockid_t clock);
 
 constexpr double toSeconds(Duration d) { return static_cast<double>(d.count()) * 1e-9; }
 

@@ -10,4 +10,8 @@ namespace livgm::drivers {
 
 core::CameraInfo cameraInfoOf(const core::CameraDescription& camera);
 
+// Half a rolling shutter's readout (rows x line time / 2): how far the middle row, whose time a
+// frame's stamp is, lies from the first row's. Zero for a global shutter.
+core::Duration halfReadout(const core::CameraDescription& camera);
+
 }  // namespace livgm::drivers

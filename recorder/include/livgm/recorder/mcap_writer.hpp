@@ -91,6 +91,7 @@ class McapWriter {
     uint64_t lostMessages() const { return lostMessages_; }
 
   private:
+    core::Status writeChunksInOrder(size_t maxWaiting);
     core::Status writeBytes(std::span<const uint8_t> bytes);
     core::Status writeBytes(std::span<const uint8_t> bytes, uint32_t bytesCrc);
     core::Status writeChunk(ChunkJob& job);
