@@ -40,6 +40,7 @@ add_library(livgm_drivers STATIC
     sim/sim_avia.cpp
     sim/sim_can_imu.cpp
     sim/sim_camera.cpp
+    sim/ray_tiles.cpp
     sim/sim_gige_camera.cpp
     sim/sim_imu.cpp
     sim/sim_l515.cpp

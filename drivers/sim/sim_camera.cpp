@@ -3,6 +3,7 @@
 
 #include "livgm/drivers/camera_info.hpp"
 #include "livgm/drivers/simulated_camera.hpp"
+#include "livgm/sim/scene.hpp"
 
 #include <algorithm>
 #include <array>
@@ -45,13 +46,14 @@ SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr
             rays_.push_back(Eigen::Vector3d(1, -n.x(), -n.y()).normalized());
         }
     }
+    tiles_ = std::make_unique<RayTiles>(rays_, description_.width, description_.height);
 }
 
 core::CameraInfo SimCamera::cameraInfo() const { return cameraInfoOf(description_); }
 
-void SimCamera::renderRows(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image,
-                           uint32_t firstRow, uint32_t rowStep) const {
-    const bool rolling = description_.shutter == "rolling";
+void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image,
+                            uint32_t firstBand, uint32_t bandStep) const {
+    const bool rolling = description_.shutter == "rolling" && !fixed;
     const uint32_t w = image.width;
     const bool bayer = image.encoding == "bayer_rggb8";
     const bool mono = image.encoding == "mono8";
@@ -65,13 +67,16 @@ void SimCamera::renderRows(core::Stamp stamp, const Eigen::Isometry3d* fixed, co
     // takes one of four poses spread over the exposure time, chosen by a hash of the pixel:
     // motion blurs the image as a long exposure does, for the cost of one ray per pixel.
     constexpr int kStrata = 4;
-    std::array<Eigen::Matrix3d, kStrata> rotations;
-    std::array<Eigen::Vector3d, kStrata> origins;
+    struct Poses {
+        std::array<Eigen::Matrix3d, kStrata> rotations;
+        std::array<Eigen::Vector3d, kStrata> origins;
+    };
     const auto posesFor = [&](uint32_t row) {
+        Poses p;
         if (fixed) {
-            rotations.fill(fixed->linear() * bodyFromCamera_.linear());
-            origins.fill(*fixed * bodyFromCamera_.translation());
-            return;
+            p.rotations.fill(fixed->linear() * bodyFromCamera_.linear());
+            p.origins.fill(*fixed * bodyFromCamera_.translation());
+            return p;
         }
         const double rowNs = rolling ? (static_cast<double>(row) - image.height / 2.0) *
                                            description_.lineTimeUs * 1e3
@@ -83,40 +88,73 @@ void SimCamera::renderRows(core::Stamp stamp, const Eigen::Isometry3d* fixed, co
             const RigPose pose =
                 world_->poseAt(stamp - description_.timeOffset +
                                core::Duration(static_cast<int64_t>(rowNs + withinNs)));
-            rotations[k] = pose.orientation * bodyFromCamera_.linear();
-            origins[k] = pose.position + pose.orientation * bodyFromCamera_.translation();
+            p.rotations[k] = pose.orientation * bodyFromCamera_.linear();
+            p.origins[k] = pose.position + pose.orientation * bodyFromCamera_.translation();
         }
+        return p;
     };
-    posesFor(image.height / 2);
-    for (uint32_t v = firstRow; v < image.height; v += rowStep) {
-        if (rolling) posesFor(v);
-        for (uint32_t u = 0; u < w; ++u) {
-            const Eigen::Vector3d& ray = rays_[v * w + u];
-            const int k = static_cast<int>(((u * 73856093u) ^ (v * 19349663u)) % kStrata);
-            const Eigen::Matrix3d& rotation = rotations[k];
-            const Eigen::Vector3d& from = origins[k];
-            const auto hit = world_->raycast(from, rotation * ray,
-                                             depth ? description_.maxRangeM / ray.x() : 1e3);
-            if (depth) {
-                // Depth along the optical axis in mm (the ray's forward component), 0: no return.
-                const double z = hit ? hit->range * ray.x() : 0;
-                const auto mm = static_cast<uint16_t>(
-                    z > 0 && z <= description_.maxRangeM ? std::lround(z * 1000) : 0);
-                uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * 2];
-                out[0] = static_cast<uint8_t>(mm), out[1] = static_cast<uint8_t>(mm >> 8);
-                continue;
+    const Poses still = posesFor(image.height / 2);
+    std::array<Poses, RayTiles::kSize> rowPoses;
+    std::array<std::vector<uint32_t>, kStrata> among;  // per stratum: the shapes a tile can see
+    const ::livgm::sim::Scene& scene = world_->scene();
+    for (uint32_t band = firstBand; band < tiles_->rows(); band += bandStep) {
+        const uint32_t v0 = band * RayTiles::kSize,
+                       v1 = std::min(image.height, v0 + RayTiles::kSize);
+        for (uint32_t v = v0; v < v1; ++v) rowPoses[v - v0] = rolling ? posesFor(v) : still;
+        // Each stratum's cones start from the band's middle row; the other rows' poses differ
+        // from it by at most `turn` (radians) and `shift` (metres), which widen the cones.
+        const Poses& middle = rowPoses[(v1 - v0) / 2];
+        std::array<double, kStrata> turn{}, shift{};
+        for (uint32_t r = 0; rolling && r < v1 - v0; ++r) {
+            for (int k = 0; k < kStrata; ++k) {
+                const Eigen::AngleAxisd step(middle.rotations[k].transpose() *
+                                             rowPoses[r].rotations[k]);
+                turn[k] = std::max(turn[k], std::abs(step.angle()));
+                shift[k] =
+                    std::max(shift[k], (rowPoses[r].origins[k] - middle.origins[k]).norm());
             }
-            const Eigen::Vector3d rgb =
-                hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
-            uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * channels];
-            if (bayer) {
-                // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
-                const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
-                out[0] = toByte(rgb[channel]);
-            } else if (mono) {
-                out[0] = toByte(rgb.mean());
-            } else {
-                out[0] = toByte(rgb.x()), out[1] = toByte(rgb.y()), out[2] = toByte(rgb.z());
+        }
+        for (uint32_t column = 0; column < tiles_->columns(); ++column) {
+            const RayCone& cone = tiles_->cone(band, column);
+            for (int k = 0; k < kStrata; ++k) {
+                scene.shapesInCone(middle.origins[k], middle.rotations[k] * cone.axis,
+                                   cone.halfAngle + turn[k], shift[k], among[k]);
+            }
+            const uint32_t u0 = column * RayTiles::kSize, u1 = std::min(w, u0 + RayTiles::kSize);
+            for (uint32_t v = v0; v < v1; ++v) {
+                const Poses& poses = rowPoses[v - v0];
+                for (uint32_t u = u0; u < u1; ++u) {
+                    const Eigen::Vector3d& ray = rays_[v * w + u];
+                    const int k = static_cast<int>(((u * 73856093u) ^ (v * 19349663u)) % kStrata);
+                    const auto hit = world_->raycast(
+                        poses.origins[k], poses.rotations[k] * ray,
+                        depth ? description_.maxRangeM / ray.x() : 1e3, among[k]);
+                    if (depth) {
+                        // Depth along the optical axis in mm (the ray's forward component), 0:
+                        // no return.
+                        const double z = hit ? hit->range * ray.x() : 0;
+                        const auto mm = static_cast<uint16_t>(
+                            z > 0 && z <= description_.maxRangeM ? std::lround(z * 1000) : 0);
+                        uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * 2];
+                        out[0] = static_cast<uint8_t>(mm), out[1] = static_cast<uint8_t>(mm >> 8);
+                        continue;
+                    }
+                    const Eigen::Vector3d rgb =
+                        hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
+                    uint8_t* out =
+                        &image.data[static_cast<size_t>(v) * image.step + u * channels];
+                    if (bayer) {
+                        // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
+                        const int channel =
+                            (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
+                        out[0] = toByte(rgb[channel]);
+                    } else if (mono) {
+                        out[0] = toByte(rgb.mean());
+                    } else {
+                        out[0] = toByte(rgb.x()), out[1] = toByte(rgb.y()),
+                        out[2] = toByte(rgb.z());
+                    }
+                }
             }
         }
     }
@@ -144,19 +182,29 @@ std::shared_ptr<core::Image> SimCamera::renderImage(core::Stamp stamp, const Eig
     image->encoding = description_.encoding;
     image->step = description_.width * bytesPerPixel;
     image->data.resize(static_cast<size_t>(image->step) * image->height);
-    // Rows are independent and the world is const: render them on every core.
+    // Bands of rows are independent and the world is const: render them on every core.
     const uint32_t workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
     std::vector<std::thread> threads;
     for (uint32_t k = 1; k < workers; ++k) {
-        threads.emplace_back([&, k] { renderRows(stamp, fixed, *image, k, workers); });
+        threads.emplace_back([&, k] { renderBands(stamp, fixed, *image, k, workers); });
     }
-    renderRows(stamp, fixed, *image, 0, workers);
+    renderBands(stamp, fixed, *image, 0, workers);
     for (auto& t : threads) t.join();
     return image;
 }
 
 void SimCamera::produce(core::Stamp stamp) {
-    auto image = render(stamp);
+    // A frame depends on its stamp alone, so one rendered ahead is the frame rendered now. Live,
+    // a late device thread can skip a grid point; then the frame ahead is not this one.
+    std::shared_ptr<core::Image> image;
+    if (next_ && next_->stamp == stamp) {
+        image = next_->image.get();
+    } else {
+        next_.reset();  // waits for a frame that is no longer wanted
+        image = render(stamp);
+    }
+    const core::Stamp following = stamp + period();
+    next_ = NextFrame{following, std::async(std::launch::async, [this, following] { return render(following); })};
     image->header.receiveTime = receiveTimeFor(stamp);
 
     auto info = std::make_shared<core::CameraInfo>(cameraInfo());

@@ -4,10 +4,13 @@
 #pragma once
 
 #include <atomic>
+#include <future>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "livgm/drivers/periodic_device.hpp"
+#include "ray_tiles.hpp"
 #include "world_types.hpp"
 
 namespace livgm::drivers::sim {
@@ -29,10 +32,10 @@ class SimCamera final : public PeriodicDevice {
 
   private:
     void produce(core::Stamp stamp) override;
-    // Renders rows firstRow, firstRow + rowStep, ... of `image`.
-    // `fixed`, when given, replaces the walk's poses (see renderAt).
-    void renderRows(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image, uint32_t firstRow,
-                    uint32_t rowStep) const;
+    // Renders the bands of RayTiles::kSize rows firstBand, firstBand + bandStep, ... of
+    // `image`. `fixed`, when given, replaces the walk's poses (see renderAt).
+    void renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image,
+                     uint32_t firstBand, uint32_t bandStep) const;
     std::shared_ptr<core::Image> renderImage(core::Stamp stamp, const Eigen::Isometry3d* fixed) const;
 
     core::CameraDescription description_;
@@ -40,7 +43,16 @@ class SimCamera final : public PeriodicDevice {
     Eigen::Isometry3d bodyFromCamera_;
     // One ray per pixel in the camera body frame, undistorted once here rather than per frame.
     std::vector<Eigen::Vector3d> rays_;
+    std::unique_ptr<RayTiles> tiles_;  // of rays_
     std::atomic<uint64_t> frames_{0};
+    // The next grid point's frame, rendering while the other devices make their samples: the
+    // main thread of `livgm sim world` would otherwise leave the second core idle between
+    // frames. Declared last, so it is finished before the members it reads go.
+    struct NextFrame {
+        core::Stamp stamp;
+        std::future<std::shared_ptr<core::Image>> image;
+    };
+    std::optional<NextFrame> next_;
 };
 
 }  // namespace livgm::drivers::sim

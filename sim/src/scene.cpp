@@ -162,17 +162,33 @@ class SceneReader {
 }  // namespace
 
 void Scene::index() {
-    boxes_.clear();
-    for (const auto& s : shapes) boxes_.push_back(s->bounds());
+    paddedBoxes_.clear();
+    spheres_.clear();
+    everyShape_.clear();
+    for (const auto& s : shapes) {
+        const Eigen::AlignedBox3d b = s->bounds();
+        // A micrometre of slack, so that a ray grazing a flat shape (a wall's box has no
+        // thickness) is still handed to the shape's exact test.
+        PaddedBox padded;
+        for (int i = 0; i < 3; ++i) padded.lo[i] = b.min()[i] - 1e-6, padded.hi[i] = b.max()[i] + 1e-6;
+        paddedBoxes_.push_back(padded);
+        // The padded box's circumscribed sphere, a little larger still so that no rounding in
+        // the slab test can let a ray through that misses the sphere.
+        const Eigen::Vector3d centre = (b.min() + b.max()) / 2;
+        const double radius = ((b.max() - b.min()) / 2 + Eigen::Vector3d::Constant(1e-6)).norm();
+        spheres_.push_back({centre, radius * (1 + 1e-9) + 1e-6});
+        everyShape_.push_back(static_cast<uint32_t>(everyShape_.size()));
+    }
 }
 
 namespace {
-// Slab test of a ray against a box, with the direction's inverse computed once per ray.
-bool mayHit(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
+// Slab test of a ray against a padded box, with the direction's inverse computed once per ray.
+// Most boxes are ruled out on the first axis, so the early exit pays.
+bool mayHit(const Scene::PaddedBox& box, const Eigen::Vector3d& o, const Eigen::Vector3d& inv,
             double limit) {
     double t0 = 0, t1 = limit;
     for (int i = 0; i < 3; ++i) {
-        double a = (box.min()[i] - 1e-6 - o[i]) * inv[i], b = (box.max()[i] + 1e-6 - o[i]) * inv[i];
+        double a = (box.lo[i] - o[i]) * inv[i], b = (box.hi[i] - o[i]) * inv[i];
         if (a > b) std::swap(a, b);
         t0 = std::max(t0, a), t1 = std::min(t1, b);
         if (t0 > t1) return false;
@@ -183,13 +199,30 @@ bool mayHit(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& o, const Eige
 
 std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                          double maxRange) const {
+    if (everyShape_.size() != shapes.size()) {
+        // Not indexed (a scene put together by hand): every shape, with no box test.
+        return nearest(allShapeIndices(), o, d, maxRange, false);
+    }
+    return nearest(everyShape_, o, d, maxRange, true);
+}
+
+std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                         double maxRange, const std::vector<uint32_t>& among) const {
+    return nearest(among, o, d, maxRange, everyShape_.size() == shapes.size());
+}
+
+std::optional<SceneHit> Scene::nearest(const std::vector<uint32_t>& among, const Eigen::Vector3d& o,
+                                       const Eigen::Vector3d& d, double maxRange,
+                                       bool boxTest) const {
+    // In the scene's order, each shape tested only below the nearest hit so far: of two shapes
+    // at the same distance the first listed wins, whichever shapes are left out.
     std::optional<ShapeHit> best;
     const Shape* bestShape = nullptr;
     double limit = maxRange;
     const Eigen::Vector3d inv = d.cwiseInverse();
-    for (size_t i = 0; i < shapes.size(); ++i) {
+    for (const uint32_t i : among) {
+        if (boxTest && !mayHit(paddedBoxes_[i], o, inv, limit)) continue;
         const auto& shape = shapes[i];
-        if (i < boxes_.size() && !mayHit(boxes_[i], o, inv, limit)) continue;
         if (auto hit = shape->intersect(o, d, limit)) {
             limit = hit->t;
             best = hit;
@@ -199,6 +232,34 @@ std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::
     if (!best) return std::nullopt;
     return SceneHit{best->t, o + best->t * d, best->normal,
                     best->u, best->v,         &materials[bestShape->material()]};
+}
+
+void Scene::shapesInCone(const Eigen::Vector3d& apex, const Eigen::Vector3d& axis, double halfAngle,
+                         double apexSlackM, std::vector<uint32_t>& out) const {
+    if (everyShape_.size() != shapes.size()) {
+        out = allShapeIndices();
+        return;
+    }
+    out.clear();
+    for (uint32_t i = 0; i < spheres_.size(); ++i) {
+        // A ray from within apexSlackM of the apex meets the sphere only if a ray from the apex
+        // itself meets the sphere grown by apexSlackM. That one does only if its angle to the
+        // sphere's centre is at most the angle the grown sphere subtends.
+        const Eigen::Vector3d toCentre = spheres_[i].centre - apex;
+        const double distance = toCentre.norm(), radius = spheres_[i].radius + apexSlackM;
+        if (distance <= radius) {
+            out.push_back(i);
+            continue;
+        }
+        const double cosine = std::clamp(axis.dot(toCentre) / distance, -1.0, 1.0);
+        if (std::acos(cosine) <= halfAngle + std::asin(radius / distance) + 1e-6) out.push_back(i);
+    }
+}
+
+std::vector<uint32_t> Scene::allShapeIndices() const {
+    std::vector<uint32_t> all(shapes.size());
+    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
 }
 
 Eigen::AlignedBox3d Scene::bounds() const {

@@ -100,12 +100,22 @@ BodyMotion World::motionAt(core::Stamp stamp, const Eigen::Vector3d& leverArm) c
     return motion;
 }
 
-std::optional<SurfaceHit> World::raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
-                                         double maxRange) const {
-    const auto hit = scene_->intersect(from, dir, maxRange);
+namespace {
+std::optional<SurfaceHit> seen(const std::optional<SceneHit>& hit, const Eigen::Vector3d& dir) {
     if (!hit) return std::nullopt;
     return SurfaceHit{hit->range, shade(*hit->material, hit->u, hit->v, hit->normal, dir),
                       hit->material->reflectivity};
+}
+}  // namespace
+
+std::optional<SurfaceHit> World::raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                         double maxRange) const {
+    return seen(scene_->intersect(from, dir, maxRange), dir);
+}
+
+std::optional<SurfaceHit> World::raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                         double maxRange, const std::vector<uint32_t>& among) const {
+    return seen(scene_->intersect(from, dir, maxRange, among), dir);
 }
 
 std::optional<SurfaceHit> World::lidarReturn(const Eigen::Vector3d& from,

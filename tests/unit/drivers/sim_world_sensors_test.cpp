@@ -166,6 +166,53 @@ TEST(SimCameraInTheWorld, ARollingShutterReadsEachRowAtItsOwnTime) {
     EXPECT_GT(rowDiff(125), 500);
 }
 
+// The renderer tests each tile of pixels against the shapes its cone of rays can reach (and
+// renders ahead, in bands, on every core); none of that may change a pixel. With an instant
+// exposure every pixel is one ray, which the test casts itself against the whole scene.
+class SimCameraPixels : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(SimCameraPixels, AreTheRaysCastAgainstEveryShape) {
+    const auto& [scene, shutter] = GetParam();
+    const auto world = walkIn(scene);
+    auto d = smallCamera(200, 150, 110, "rgb8");  // a wide view: about 85 x 69 degrees
+    d.exposureUs = 0;
+    d.shutter = shutter;
+    // 4 ms a row, 0.6 s top to bottom: far slower than any sensor, so that a band of rows is
+    // taken from poses centimetres apart.
+    d.lineTimeUs = shutter == "rolling" ? 4000 : 0;
+    SimCamera camera(d, world);
+    for (const int seconds : {4, 9, 15}) {
+        const core::Stamp t = world->origin() + std::chrono::seconds(seconds);
+        const auto image = produce<core::Image>(camera, t, 2)[0];  // the second renders ahead
+        int differing = 0;
+        for (uint32_t v = 0; v < d.height; ++v) {
+            // The row's pose as the camera takes it: read out (v - h/2) line times from t.
+            const double rowNs = (static_cast<double>(v) - d.height / 2.0) * d.lineTimeUs * 1e3;
+            const auto pose = world->poseAt(t + core::Duration(static_cast<int64_t>(rowNs)));
+            for (uint32_t u = 0; u < d.width; ++u) {
+                const Eigen::Vector3d ray = Eigen::Vector3d(1, -(u + 0.5 - d.width / 2.0) / 110,
+                                                            -(v + 0.5 - d.height / 2.0) / 110)
+                                                .normalized();
+                const auto hit = world->raycast(pose.position, pose.orientation * ray, 1e3);
+                const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);
+                const uint8_t* got = &image->data[static_cast<size_t>(v) * image->step + 3 * u];
+                for (int c = 0; c < 3; ++c) {
+                    const auto expected =
+                        static_cast<uint8_t>(std::clamp(rgb[c] * 255.0, 0.0, 255.0));
+                    differing += got[c] != expected;
+                }
+            }
+        }
+        EXPECT_EQ(differing, 0) << scene << ", " << shutter << " shutter, at " << seconds << " s";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SimCameraPixels,
+    ::testing::Combine(::testing::Values("room", "corridor", "courtyard", "street"),
+                       ::testing::Values("global", "rolling")),
+    [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
+
 TEST(SimCameraInTheWorld, ALongExposureBlursTheImageWhileWalking) {
     const auto world = walkIn("room");
     auto d = smallCamera(160, 128, 100, "mono8");

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <random>
 
 #include "livgm/sim/world.hpp"
 
@@ -73,6 +75,56 @@ TEST(Scenes, LidarPassesThroughTransparentGlassCamerasSeeIt) {
     ASSERT_TRUE(seen && beam);
     EXPECT_NEAR(seen->range, 4.9, 1e-6);  // the pane
     EXPECT_NEAR(beam->range, 5.0, 1e-6);  // the wall behind it
+}
+
+// A camera renders each tile of pixels against only the shapes its cone of rays can reach; a
+// shape left out that a ray meets would change the image. Rays from anywhere near the apex, in
+// any direction within the cone, must see what they see against every shape.
+TEST(Scenes, TheShapesInARaysConeGiveTheHitThatEveryShapeGives) {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> unit(0, 1);
+    const auto randomUnit = [&] {
+        Eigen::Vector3d v;
+        do v = Eigen::Vector3d(2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1);
+        while (v.norm() > 1 || v.norm() < 0.1);
+        return Eigen::Vector3d(v.normalized());
+    };
+    for (const char* name : {"box_room", "room", "corridor", "courtyard", "street"}) {
+        const auto s = scene(name);
+        const Eigen::AlignedBox3d box = s->bounds();
+        size_t listed = 0, cones = 0, rays = 0, hits = 0;
+        std::vector<uint32_t> among;
+        for (int c = 0; c < 300; ++c) {
+            Eigen::Vector3d apex;
+            for (int i = 0; i < 3; ++i)
+                apex[i] = box.min()[i] + (0.05 + 0.9 * unit(rng)) * box.sizes()[i];
+            const Eigen::Vector3d axis = randomUnit();
+            const double halfAngle = 0.002 + 0.1 * unit(rng), slack = 0.5 * unit(rng);
+            s->shapesInCone(apex, axis, halfAngle, slack, among);
+            ASSERT_TRUE(std::is_sorted(among.begin(), among.end()));
+            listed += among.size(), ++cones;
+            for (int r = 0; r < 200; ++r) {
+                // A direction at most halfAngle from the axis, an origin at most slack away.
+                const Eigen::Vector3d side = axis.cross(randomUnit()).normalized();
+                const Eigen::Vector3d dir =
+                    Eigen::AngleAxisd(halfAngle * unit(rng), side) * axis;
+                const Eigen::Vector3d origin = apex + slack * unit(rng) * randomUnit();
+                const auto every = s->intersect(origin, dir, 1e3);
+                const auto some = s->intersect(origin, dir, 1e3, among);
+                ++rays;
+                ASSERT_EQ(every.has_value(), some.has_value()) << name;
+                if (!every) continue;
+                ++hits;
+                ASSERT_EQ(every->range, some->range) << name;
+                ASSERT_EQ(every->material, some->material) << name;
+                ASSERT_EQ(every->u, some->u) << name;
+                ASSERT_EQ(every->v, some->v) << name;
+            }
+        }
+        EXPECT_GT(hits, rays / 2) << name;
+        // The point of asking: a narrow cone sees a fraction of the scene.
+        EXPECT_LT(static_cast<double>(listed) / cones, 0.6 * s->shapes.size()) << name;
+    }
 }
 
 TEST(Scenes, MistakesNameTheFileLineAndKey) {

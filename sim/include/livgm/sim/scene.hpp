@@ -40,14 +40,39 @@ class Scene {
     // The nearest surface along a unit ray, any material.
     std::optional<SceneHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                                       double maxRange) const;
+    // The same, testing only the shapes `among` (indices into shapes, ascending), which must
+    // hold every shape the ray can meet: what shapesInCone gives. The result is the one above.
+    std::optional<SceneHit> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                      double maxRange, const std::vector<uint32_t>& among) const;
+    // Into `out`, ascending: the shapes that a ray can meet whose origin is within apexSlackM
+    // of `apex` and whose direction is within halfAngle (radians) of the unit `axis` (more may
+    // be listed, never fewer). A camera asks once per tile of pixels and frame, and tests each
+    // pixel's ray against these alone.
+    void shapesInCone(const Eigen::Vector3d& apex, const Eigen::Vector3d& axis, double halfAngle,
+                      double apexSlackM, std::vector<uint32_t>& out) const;
     Eigen::AlignedBox3d bounds() const;
 
     // Caches each shape's bounding box, for the cheap test that rules most shapes out of a ray.
     // Called once the shapes are in place.
     void index();
 
+    // A shape's bounding box, widened by a micrometre on every side.
+    struct PaddedBox {
+        double lo[3], hi[3];
+    };
+
   private:
-    std::vector<Eigen::AlignedBox3d> boxes_;
+    struct Sphere {
+        Eigen::Vector3d centre;
+        double radius;
+    };
+    std::optional<SceneHit> nearest(const std::vector<uint32_t>& among, const Eigen::Vector3d& o,
+                                    const Eigen::Vector3d& d, double maxRange, bool boxTest) const;
+    std::vector<uint32_t> allShapeIndices() const;
+
+    std::vector<PaddedBox> paddedBoxes_;
+    std::vector<Sphere> spheres_;  // around each padded box
+    std::vector<uint32_t> everyShape_;  // 0, 1, ..., once indexed
 };
 
 // Reads a scene file; every error names the file, line and key.

@@ -65,6 +65,9 @@ class World {
     // What a camera ray sees: the nearest surface, glass included.
     std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
                                       double maxRange) const;
+    // The same against the shapes `among` alone (see Scene::shapesInCone): the same result.
+    std::optional<SurfaceHit> raycast(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
+                                      double maxRange, const std::vector<uint32_t>& among) const;
     // What a LiDAR beam returns: it passes through transparent glass; `noise` in [0, 1) draws
     // whether noisy glass returns (half the time, from somewhere in front of the pane).
     std::optional<SurfaceHit> lidarReturn(const Eigen::Vector3d& from, const Eigen::Vector3d& dir,
