@@ -52,7 +52,7 @@ SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr
 core::CameraInfo SimCamera::cameraInfo() const { return cameraInfoOf(description_); }
 
 void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image,
-                            uint32_t firstBand, uint32_t bandStep) const {
+                            std::atomic<uint32_t>& nextBand) const {
     const bool rolling = description_.shutter == "rolling" && !fixed;
     const uint32_t w = image.width;
     const bool bayer = image.encoding == "bayer_rggb8";
@@ -97,7 +97,7 @@ void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, c
     std::array<Poses, RayTiles::kSize> rowPoses;
     std::array<std::vector<uint32_t>, kStrata> among;  // per stratum: the shapes a tile can see
     const ::livgm::sim::Scene& scene = world_->scene();
-    for (uint32_t band = firstBand; band < tiles_->rows(); band += bandStep) {
+    for (uint32_t band = nextBand++; band < tiles_->rows(); band = nextBand++) {
         const uint32_t v0 = band * RayTiles::kSize,
                        v1 = std::min(image.height, v0 + RayTiles::kSize);
         for (uint32_t v = v0; v < v1; ++v) rowPoses[v - v0] = rolling ? posesFor(v) : still;
@@ -182,13 +182,16 @@ std::shared_ptr<core::Image> SimCamera::renderImage(core::Stamp stamp, const Eig
     image->encoding = description_.encoding;
     image->step = description_.width * bytesPerPixel;
     image->data.resize(static_cast<size_t>(image->step) * image->height);
-    // Bands of rows are independent and the world is const: render them on every core.
+    // Bands of rows are independent and the world is const: render them on every core. Each
+    // worker takes the next band left, so one that the other devices' work slows down takes
+    // fewer, and all finish together.
     const uint32_t workers = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+    std::atomic<uint32_t> nextBand{0};
     std::vector<std::thread> threads;
     for (uint32_t k = 1; k < workers; ++k) {
-        threads.emplace_back([&, k] { renderBands(stamp, fixed, *image, k, workers); });
+        threads.emplace_back([&] { renderBands(stamp, fixed, *image, nextBand); });
     }
-    renderBands(stamp, fixed, *image, 0, workers);
+    renderBands(stamp, fixed, *image, nextBand);
     for (auto& t : threads) t.join();
     return image;
 }

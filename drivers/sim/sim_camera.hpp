@@ -32,10 +32,10 @@ class SimCamera final : public PeriodicDevice {
 
   private:
     void produce(core::Stamp stamp) override;
-    // Renders the bands of RayTiles::kSize rows firstBand, firstBand + bandStep, ... of
-    // `image`. `fixed`, when given, replaces the walk's poses (see renderAt).
+    // Renders bands of RayTiles::kSize rows of `image`, taking the next one from `nextBand`
+    // until none is left. `fixed`, when given, replaces the walk's poses (see renderAt).
     void renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, core::Image& image,
-                     uint32_t firstBand, uint32_t bandStep) const;
+                     std::atomic<uint32_t>& nextBand) const;
     std::shared_ptr<core::Image> renderImage(core::Stamp stamp, const Eigen::Isometry3d* fixed) const;
 
     core::CameraDescription description_;
