@@ -4,6 +4,7 @@ add_library(livgm_recorder STATIC
     src/cdr_reader.cpp
     src/chunk_pipeline.cpp
     src/compression.cpp
+    src/crc32.cpp
     src/log_recovery.cpp
     src/log_summary.cpp
     src/sync_health.cpp

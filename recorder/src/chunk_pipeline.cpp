@@ -10,27 +10,35 @@
 namespace livgm::recorder {
 
 void buildChunk(ChunkJob& job, Compression compression, int zstdLevel) {
-    auto compressed = compress(compression, job.records, zstdLevel);
-    if (!compressed.isOk()) {
-        job.status = compressed.status();
-        return;
-    }
     const std::string name = compressionName(compression);
     std::vector<uint8_t>& out = job.bytes;
     out.clear();
-    out.reserve(compressed->size() + 128 + job.messageIndex.size() * 64 + job.messages * 16);
+    out.reserve(job.records.size() + job.records.size() / 64 + 1024 + job.messageIndex.size() * 64 +
+                job.messages * 16);
     ByteWriter w(out);
     w.put<uint8_t>(static_cast<uint8_t>(Opcode::Chunk));
-    w.put<uint64_t>(8 + 8 + 8 + 4 + 4 + name.size() + 8 + compressed->size());
+    const size_t recordLengthAt = out.size();
+    w.put<uint64_t>(0);  // the record's length, once the compressed size is known
     w.put<uint64_t>(job.startTime);
     w.put<uint64_t>(job.endTime);
     w.put<uint64_t>(job.records.size());
     w.put<uint32_t>(crc32Update(0, job.records));
     w.string(name);
-    w.put<uint64_t>(compressed->size());
-    w.bytes(*compressed);
+    const size_t compressedSizeAt = out.size();
+    w.put<uint64_t>(0);
+    const size_t recordsAt = out.size();
+    if (auto s = compressAppend(compression, job.records, zstdLevel, out); !s.isOk()) {
+        job.status = s;
+        return;
+    }
+    const uint64_t compressedSize = out.size() - recordsAt;
+    const auto patch = [&](size_t at, uint64_t value) {
+        for (size_t i = 0; i < 8; ++i) out[at + i] = static_cast<uint8_t>(value >> (8 * i));
+    };
+    patch(recordLengthAt, 8 + 8 + 8 + 4 + 4 + name.size() + 8 + compressedSize);
+    patch(compressedSizeAt, compressedSize);
     job.chunkLength = out.size();
-    job.compressedSize = compressed->size();
+    job.compressedSize = compressedSize;
     job.uncompressedSize = job.records.size();
     for (const auto& [channelId, entries] : job.messageIndex) {
         job.indexOffsets[channelId] = out.size();

@@ -34,36 +34,38 @@ bool compressionFromName(const std::string& name, Compression& out) {
     return true;
 }
 
-Result<std::vector<uint8_t>> compress(Compression compression, std::span<const uint8_t> data,
-                                      int zstdLevel) {
-    std::vector<uint8_t> out;
+Status compressAppend(Compression compression, std::span<const uint8_t> data, int zstdLevel,
+                      std::vector<uint8_t>& out) {
+    const size_t at = out.size();
     switch (compression) {
         case Compression::None:
-            out.assign(data.begin(), data.end());
-            return out;
+            out.insert(out.end(), data.begin(), data.end());
+            return Status::ok();
         case Compression::Zstd: {
-            out.resize(ZSTD_compressBound(data.size()));
+            out.resize(at + ZSTD_compressBound(data.size()));
             const size_t n =
-                ZSTD_compress(out.data(), out.size(), data.data(), data.size(), zstdLevel);
+                ZSTD_compress(out.data() + at, out.size() - at, data.data(), data.size(), zstdLevel);
             if (ZSTD_isError(n)) {
+                out.resize(at);
                 return Status(StatusCode::Internal,
                               std::string("zstd compression failed: ") + ZSTD_getErrorName(n));
             }
-            out.resize(n);
-            return out;
+            out.resize(at + n);
+            return Status::ok();
         }
         case Compression::Lz4: {
             LZ4F_preferences_t prefs{};
             prefs.frameInfo.contentSize = data.size();  // lets readers size their buffer
-            out.resize(LZ4F_compressFrameBound(data.size(), &prefs));
-            const size_t n =
-                LZ4F_compressFrame(out.data(), out.size(), data.data(), data.size(), &prefs);
+            out.resize(at + LZ4F_compressFrameBound(data.size(), &prefs));
+            const size_t n = LZ4F_compressFrame(out.data() + at, out.size() - at, data.data(),
+                                                data.size(), &prefs);
             if (LZ4F_isError(n)) {
+                out.resize(at);
                 return Status(StatusCode::Internal,
                               std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
             }
-            out.resize(n);
-            return out;
+            out.resize(at + n);
+            return Status::ok();
         }
     }
     return Status(StatusCode::Internal, "unknown compression");

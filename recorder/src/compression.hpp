@@ -12,8 +12,10 @@
 
 namespace livgm::recorder {
 
-core::Result<std::vector<uint8_t>> compress(Compression compression, std::span<const uint8_t> data,
-                                            int zstdLevel);
+// Appends `data`, compressed, to `out`: straight into the chunk being built, so the compressed
+// bytes are not copied once more (at the rig's rate every copy costs a few per cent of a core).
+core::Status compressAppend(Compression compression, std::span<const uint8_t> data, int zstdLevel,
+                            std::vector<uint8_t>& out);
 
 // `name` as stored in the Chunk record; the output must be exactly `uncompressedSize` bytes.
 core::Result<std::vector<uint8_t>> decompress(const std::string& name,

@@ -57,7 +57,7 @@ core::Result<uint16_t> LogWriter::channelFor(const core::Message& message) {
 core::Status LogWriter::write(const core::Message& message) {
     auto channel = channelFor(message);
     if (!channel.isOk()) return channel.status();
-    const auto payload = encodeCdr(message.payload);
+    const auto cdr = encodeCdrPieces(message.payload);
     const auto& header = message.header();
     // MCAP times are unsigned; a stamp before 1970 (a device that never synced) is clamped.
     const auto toU64 = [](core::Stamp s) {
@@ -65,7 +65,7 @@ core::Status LogWriter::write(const core::Message& message) {
     };
     uint32_t& sequence = sequences_[message.topic];
     if (auto s = writer_->write(channel.value(), sequence, toU64(header.receiveTime),
-                                toU64(header.stamp), payload);
+                                toU64(header.stamp), cdr.head, cdr.tail);
         !s.isOk()) {
         return s;
     }
@@ -73,7 +73,7 @@ core::Status LogWriter::write(const core::Message& message) {
     ++messagesWritten_;
     auto& topic = topics_[message.topic];
     ++topic.messages;
-    topic.bytes += payload.size();
+    topic.bytes += cdr.head.size() + cdr.tail.size();
     return core::Status::ok();
 }
 

@@ -6,6 +6,8 @@
 #include "compression.hpp"
 #include "crc32.hpp"
 
+#include <zlib.h>  // crc32_combine
+
 namespace livgm::recorder {
 
 using core::Result;
@@ -192,7 +194,8 @@ Status McapWriter::addMetadata(const MetadataRecord& metadata) {
 }
 
 Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
-                         uint64_t publishTime, std::span<const uint8_t> data) {
+                         uint64_t publishTime, std::span<const uint8_t> data,
+                         std::span<const uint8_t> more) {
     if (!file_) return Status(StatusCode::Internal, "McapWriter::write on a closed writer");
     if (channelId == 0 || channelId > channels_.size()) {
         return Status(StatusCode::Internal,
@@ -211,12 +214,13 @@ Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime
 
     ByteWriter w(chunk.records);
     w.put<uint8_t>(static_cast<uint8_t>(Opcode::Message));
-    w.put<uint64_t>(2 + 4 + 8 + 8 + data.size());
+    w.put<uint64_t>(2 + 4 + 8 + 8 + data.size() + more.size());
     w.put<uint16_t>(channelId);
     w.put<uint32_t>(sequence);
     w.put<uint64_t>(logTime);
     w.put<uint64_t>(publishTime);
     w.bytes(data);
+    w.bytes(more);
     ++chunk.messages;
     return Status::ok();
 }

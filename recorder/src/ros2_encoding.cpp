@@ -79,25 +79,41 @@ std::vector<uint8_t> encodeCdr(const core::Imu& imu) {
     return w.take();
 }
 
-std::vector<uint8_t> encodeCdr(const core::Image& image) {
-    CdrWriter w(image.data.size() + 128);
+namespace {
+
+// Everything of an Image up to its pixels, the sequence length included: the pixels follow.
+std::vector<uint8_t> beforePixels(const core::Image& image, size_t reserve) {
+    CdrWriter w(reserve);
     putHeader(w, image.header);
     w.put<uint32_t>(image.height);
     w.put<uint32_t>(image.width);
     w.string(image.encoding);
     w.put<uint8_t>(0);
     w.put<uint32_t>(image.step);
-    w.byteSequence(image.data);
+    w.put<uint32_t>(static_cast<uint32_t>(image.data.size()));
     return w.take();
 }
 
-std::vector<uint8_t> encodeCdr(const core::CompressedImage& image) {
-    CdrWriter w(image.data.size() + 64);
+std::vector<uint8_t> beforePixels(const core::CompressedImage& image, size_t reserve) {
+    CdrWriter w(reserve);
     putHeader(w, image.header);
     w.string(image.format);
-    w.byteSequence(image.data);
+    w.put<uint32_t>(static_cast<uint32_t>(image.data.size()));
     return w.take();
 }
+
+template <typename AnImage>
+std::vector<uint8_t> withPixels(const AnImage& image) {
+    std::vector<uint8_t> out = beforePixels(image, image.data.size() + 128);
+    out.insert(out.end(), image.data.begin(), image.data.end());
+    return out;
+}
+
+}  // namespace
+
+std::vector<uint8_t> encodeCdr(const core::Image& image) { return withPixels(image); }
+
+std::vector<uint8_t> encodeCdr(const core::CompressedImage& image) { return withPixels(image); }
 
 std::vector<uint8_t> encodeCdr(const core::CameraInfo& info) {
     CdrWriter w(400);
@@ -523,6 +539,14 @@ std::optional<core::Payload> decodePayload(const std::string& schema,
 
 std::vector<uint8_t> encodeCdr(const core::Payload& payload) {
     return std::visit([](const auto& p) { return encodeCdr(*p); }, payload);
+}
+
+CdrPieces encodeCdrPieces(const core::Payload& payload) {
+    if (const auto* image = std::get_if<std::shared_ptr<const core::Image>>(&payload))
+        return {beforePixels(**image, 128), (*image)->data};
+    if (const auto* image = std::get_if<std::shared_ptr<const core::CompressedImage>>(&payload))
+        return {beforePixels(**image, 128), (*image)->data};
+    return {encodeCdr(payload), {}};
 }
 
 namespace {

@@ -15,7 +15,7 @@ livgm_unit_tests(livgm_core_tests
     LIBS livgm_core)
 
 livgm_unit_tests(livgm_recorder_tests
-    SOURCES recorder/cdr_golden_test.cpp recorder/log_summary_test.cpp recorder/mcap_damage_test.cpp
+    SOURCES recorder/cdr_golden_test.cpp recorder/crc32_test.cpp recorder/log_summary_test.cpp recorder/mcap_damage_test.cpp
             recorder/mcap_round_trip_test.cpp recorder/recorder_test.cpp recorder/test_log.cpp
     LIBS livgm_recorder)
 target_include_directories(livgm_recorder_tests PRIVATE recorder)

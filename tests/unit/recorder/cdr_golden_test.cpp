@@ -56,6 +56,13 @@ TEST(CdrGolden, Image) {
     image.encoding = "bayer_rggb8";
     image.data = {0, 1, 2, 3, 4, 5, 6, 7};
     EXPECT_EQ(encodeCdr(image), golden("image"));
+    // The pieces the log writer appends: the pixels are the image's own, after the rest.
+    const core::Payload payload = std::make_shared<const core::Image>(image);  // the tail's
+    const auto pieces = encodeCdrPieces(payload);
+    std::vector<uint8_t> joined = pieces.head;
+    joined.insert(joined.end(), pieces.tail.begin(), pieces.tail.end());
+    EXPECT_EQ(joined, golden("image"));
+    EXPECT_EQ(pieces.tail.size(), 8u);
 }
 
 TEST(CdrGolden, CompressedImage) {
@@ -64,6 +71,16 @@ TEST(CdrGolden, CompressedImage) {
     image.format = "jpeg";
     image.data = {1, 2, 3};
     EXPECT_EQ(encodeCdr(image), golden("compressed_image"));
+    const core::Payload payload = std::make_shared<const core::CompressedImage>(image);
+    const auto pieces = encodeCdrPieces(payload);
+    std::vector<uint8_t> joined = pieces.head;
+    joined.insert(joined.end(), pieces.tail.begin(), pieces.tail.end());
+    EXPECT_EQ(joined, golden("compressed_image"));
+    EXPECT_EQ(pieces.tail.size(), 3u);
+    // Anything else is one piece.
+    const auto imu = encodeCdrPieces(std::make_shared<const core::Imu>());
+    EXPECT_TRUE(imu.tail.empty());
+    EXPECT_EQ(imu.head, encodeCdr(core::Imu{}));
 }
 
 TEST(CdrGolden, CameraInfo) {

@@ -65,8 +65,10 @@ class McapWriter {
 
     core::Status addMetadata(const MetadataRecord& metadata);
 
+    // The message's data is `data` followed by `more` (see encodeCdrPieces).
     core::Status write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
-                       uint64_t publishTime, std::span<const uint8_t> data);
+                       uint64_t publishTime, std::span<const uint8_t> data,
+                       std::span<const uint8_t> more = {});
 
     // Closes the open chunk (compresses it and writes it with its message indexes).
     core::Status flushChunk();

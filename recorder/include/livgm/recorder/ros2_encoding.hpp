@@ -34,6 +34,16 @@ std::vector<uint8_t> encodeCdr(const core::TriggerEvent& event);
 std::vector<uint8_t> encodeCdr(const core::SyncStatus& status);
 std::vector<uint8_t> encodeCdr(const core::Payload& payload);
 
+// A payload's CDR as two pieces, `head` then `tail`: for images, whose pixels end the message,
+// the tail is the pixels themselves, so the log writer copies them once, straight into the
+// chunk, instead of once into the CDR and again into the chunk. For the rest the tail is
+// empty. The tail points into the payload: keep it alive while the pieces are used.
+struct CdrPieces {
+    std::vector<uint8_t> head;
+    std::span<const uint8_t> tail;
+};
+CdrPieces encodeCdrPieces(const core::Payload& payload);
+
 // Our own status messages are read back by `livgm log info`; empty for a malformed payload.
 std::optional<core::LidarStatus> decodeLidarStatus(std::span<const uint8_t> cdr);
 std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cdr);
