@@ -28,6 +28,44 @@ Eigen::Vector2d undistort(const Eigen::Vector2d& distorted, const std::vector<do
     return p;
 }
 
+// The encodings the camera renders, told apart once per frame rather than once per pixel.
+enum class Rendered { Depth16, Bayer, Mono, Rgb };
+
+Rendered renderedOf(const std::string& encoding) {
+    if (encoding == "16UC1") return Rendered::Depth16;
+    if (encoding == "bayer_rggb8") return Rendered::Bayer;
+    if (encoding == "mono8") return Rendered::Mono;
+    return Rendered::Rgb;
+}
+
+// Pixel (u, v) of `image` from what its ray met; `forward` is the ray's component along the
+// optical axis.
+void writePixel(core::Image& image, Rendered format, uint32_t u, uint32_t v,
+                const std::optional<SurfaceHit>& hit, double forward, double maxRangeM) {
+    uint8_t* row = &image.data[static_cast<size_t>(v) * image.step];
+    if (format == Rendered::Depth16) {
+        // Depth along the optical axis in mm, 0: no return.
+        const double z = hit ? hit->range * forward : 0;
+        const auto mm = static_cast<uint16_t>(z > 0 && z <= maxRangeM ? std::lround(z * 1000) : 0);
+        row[u * 2] = static_cast<uint8_t>(mm), row[u * 2 + 1] = static_cast<uint8_t>(mm >> 8);
+        return;
+    }
+    const auto toByte = [](double c) {
+        return static_cast<uint8_t>(std::clamp(c * 255.0, 0.0, 255.0));
+    };
+    const Eigen::Vector3d rgb = hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
+    if (format == Rendered::Bayer) {
+        // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
+        const int channel = (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
+        row[u] = toByte(rgb[channel]);
+    } else if (format == Rendered::Mono) {
+        row[u] = toByte(rgb.mean());
+    } else {
+        uint8_t* out = &row[u * 3];
+        out[0] = toByte(rgb.x()), out[1] = toByte(rgb.y()), out[2] = toByte(rgb.z());
+    }
+}
+
 }  // namespace
 
 SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const World> world)
@@ -55,13 +93,8 @@ void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, c
                             std::atomic<uint32_t>& nextBand) const {
     const bool rolling = description_.shutter == "rolling" && !fixed;
     const uint32_t w = image.width;
-    const bool bayer = image.encoding == "bayer_rggb8";
-    const bool mono = image.encoding == "mono8";
-    const bool depth = image.encoding == "16UC1";
-    const uint32_t channels = depth ? 2 : (bayer || mono) ? 1 : 3;
-    const auto toByte = [](double v) {
-        return static_cast<uint8_t>(std::clamp(v * 255.0, 0.0, 255.0));
-    };
+    const Rendered format = renderedOf(image.encoding);
+    const bool depth = format == Rendered::Depth16;
     // Global shutter: every row at the stamp (mid-exposure). Rolling: row v read out at its
     // own time around the stamp (which is the middle row's). Within the exposure, each pixel
     // takes one of four poses spread over the exposure time, chosen by a hash of the pixel:
@@ -129,31 +162,7 @@ void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, c
                     const auto hit = world_->raycast(
                         poses.origins[k], poses.rotations[k] * ray,
                         depth ? description_.maxRangeM / ray.x() : 1e3, among[k]);
-                    if (depth) {
-                        // Depth along the optical axis in mm (the ray's forward component), 0:
-                        // no return.
-                        const double z = hit ? hit->range * ray.x() : 0;
-                        const auto mm = static_cast<uint16_t>(
-                            z > 0 && z <= description_.maxRangeM ? std::lround(z * 1000) : 0);
-                        uint8_t* out = &image.data[static_cast<size_t>(v) * image.step + u * 2];
-                        out[0] = static_cast<uint8_t>(mm), out[1] = static_cast<uint8_t>(mm >> 8);
-                        continue;
-                    }
-                    const Eigen::Vector3d rgb =
-                        hit ? hit->rgb : Eigen::Vector3d(0.55, 0.7, 0.9);  // open sky
-                    uint8_t* out =
-                        &image.data[static_cast<size_t>(v) * image.step + u * channels];
-                    if (bayer) {
-                        // RGGB: R on even rows and columns, B on odd ones, G elsewhere.
-                        const int channel =
-                            (v % 2 == 0) ? (u % 2 == 0 ? 0 : 1) : (u % 2 == 0 ? 1 : 2);
-                        out[0] = toByte(rgb[channel]);
-                    } else if (mono) {
-                        out[0] = toByte(rgb.mean());
-                    } else {
-                        out[0] = toByte(rgb.x()), out[1] = toByte(rgb.y()),
-                        out[2] = toByte(rgb.z());
-                    }
+                    writePixel(image, format, u, v, hit, ray.x(), description_.maxRangeM);
                 }
             }
         }
