@@ -38,6 +38,12 @@ Rendered renderedOf(const std::string& encoding) {
     return Rendered::Rgb;
 }
 
+// What writePixel writes per pixel.
+uint32_t bytesPerPixelOf(Rendered format) {
+    if (format == Rendered::Depth16) return 2;
+    return format == Rendered::Rgb ? 3 : 1;
+}
+
 // Pixel (u, v) of `image` from what its ray met; `forward` is the ray's component along the
 // optical axis.
 void writePixel(core::Image& image, Rendered format, uint32_t u, uint32_t v,
@@ -179,9 +185,7 @@ std::shared_ptr<core::Image> SimCamera::renderAt(const Eigen::Isometry3d& worldF
 }
 
 std::shared_ptr<core::Image> SimCamera::renderImage(core::Stamp stamp, const Eigen::Isometry3d* fixed) const {
-    const bool oneChannel =
-        description_.encoding == "bayer_rggb8" || description_.encoding == "mono8";
-    const uint32_t bytesPerPixel = description_.encoding == "16UC1" ? 2 : oneChannel ? 1 : 3;
+    const uint32_t bytesPerPixel = bytesPerPixelOf(renderedOf(description_.encoding));
 
     auto image = std::make_shared<core::Image>();
     image->header.stamp = stamp;
