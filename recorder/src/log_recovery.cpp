@@ -7,7 +7,8 @@
 
 namespace livgm::recorder {
 
-core::Result<RecoveryReport> recoverLog(const std::string& input, const std::string& output) {
+core::Result<RecoveryReport> recoverLog(const std::string& input, const std::string& output,
+                                        const RecoveryOptions& recovery) {
     RecoveryReport report;
     // First a read-only pass: an intact file is left alone, a foreign one refused.
     const ScanReport first = scanMcapFile(input, {});
@@ -22,6 +23,10 @@ core::Result<RecoveryReport> recoverLog(const std::string& input, const std::str
     options.profile = first.profile.empty() ? "ros2" : first.profile;
     options.library = first.library.empty() ? "livgm log recover"
                                             : first.library + " (recovered by livgm log recover)";
+    options.compressionThreads = recovery.compressionThreads;
+    // The input stays on disk until the output is complete, so a crash during recovery loses
+    // nothing: one fsync at the end is enough, not one per chunk as while recording.
+    options.sync = SyncPolicy::OnClose;
     if (auto s = writer.open(output, options); !s.isOk()) return s;
 
     // Ids are re-issued in the order records appear; the messages keep their sequence numbers

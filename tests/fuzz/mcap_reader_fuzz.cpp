@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const ScanReport scan = scanMcapFile(input, callbacks);
     if (scan.readableBytes > size || scan.messageCount != messages) std::abort();
     const std::string output = input + ".recovered";
-    const auto recovered = recoverLog(input, output);
+    // Compression on this thread: two threads per input would take most of the run's time.
+    const auto recovered = recoverLog(input, output, RecoveryOptions{.compressionThreads = 0});
     if (recovered.isOk() && recovered->written) {
         uint64_t again = 0;
         ScanCallbacks count;

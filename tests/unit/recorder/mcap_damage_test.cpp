@@ -110,6 +110,25 @@ TEST(LogRecovery, KeepsEveryMessageOfEveryCompleteChunk) {
     EXPECT_FALSE(std::filesystem::exists(untouched));
 }
 
+// The fuzz target recovers with compression on the caller's thread; the file must be the one
+// that `livgm log recover` writes with its compression threads.
+TEST(LogRecovery, WritesTheSameBytesWithOrWithoutCompressionThreads) {
+    const std::string path = tempPath("threads_full.mcap");
+    writeTestLog(path, Compression::Zstd, 600, 8 * 1024);
+    auto bytes = readFile(path);
+    bytes.resize(bytes.size() * 3 / 4);
+    const std::string cut = tempPath("threads_cut.mcap");
+    writeFile(cut, bytes);
+
+    const std::string threaded = tempPath("threads_2.mcap"), inline_ = tempPath("threads_0.mcap");
+    const auto a = recoverLog(cut, threaded, RecoveryOptions{.compressionThreads = 2});
+    const auto b = recoverLog(cut, inline_, RecoveryOptions{.compressionThreads = 0});
+    ASSERT_TRUE(a.isOk() && b.isOk());
+    ASSERT_GT(a->chunks, 1u);
+    EXPECT_EQ(a->messages, b->messages);
+    EXPECT_EQ(readFile(threaded), readFile(inline_));
+}
+
 TEST(McapDamage, EmptyAndForeignFilesAreNotMcap) {
     const std::string empty = tempPath("empty.mcap");
     writeFile(empty, {});

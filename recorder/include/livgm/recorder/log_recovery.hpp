@@ -20,7 +20,14 @@ struct RecoveryReport {
     uint64_t lostBytes = 0;  // of the input, after the last readable record
 };
 
+struct RecoveryOptions {
+    // Threads that compress the rewritten chunks while the scan goes on; 0 compresses on the
+    // caller's thread (same bytes, no threads: what the fuzz target uses to stay fast).
+    int compressionThreads = 2;
+};
+
 // Reads `input` and, unless it is complete, writes `output` (which must not exist).
-core::Result<RecoveryReport> recoverLog(const std::string& input, const std::string& output);
+core::Result<RecoveryReport> recoverLog(const std::string& input, const std::string& output,
+                                        const RecoveryOptions& recovery = {});
 
 }  // namespace livgm::recorder
