@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <ranges>
 
 #include "livgm/core/config_map.hpp"
 #include "ply_mesh.hpp"
@@ -164,7 +165,6 @@ class SceneReader {
 void Scene::index() {
     paddedBoxes_.clear();
     spheres_.clear();
-    everyShape_.clear();
     for (const auto& s : shapes) {
         const Eigen::AlignedBox3d b = s->bounds();
         // A micrometre of slack, so that a ray grazing a flat shape (a wall's box has no
@@ -177,7 +177,6 @@ void Scene::index() {
         const Eigen::Vector3d centre = (b.min() + b.max()) / 2;
         const double radius = ((b.max() - b.min()) / 2 + Eigen::Vector3d::Constant(1e-6)).norm();
         spheres_.push_back({centre, radius * (1 + 1e-9) + 1e-6});
-        everyShape_.push_back(static_cast<uint32_t>(everyShape_.size()));
     }
 }
 
@@ -197,25 +196,12 @@ bool mayHit(const Scene::PaddedBox& box, const Eigen::Vector3d& o, const Eigen::
 }
 }  // namespace
 
-std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                                         double maxRange) const {
-    if (everyShape_.size() != shapes.size()) {
-        // Not indexed (a scene put together by hand): every shape, with no box test.
-        return nearest(allShapeIndices(), o, d, maxRange, false);
-    }
-    return nearest(everyShape_, o, d, maxRange, true);
-}
-
-std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                                         double maxRange, const std::vector<uint32_t>& among) const {
-    return nearest(among, o, d, maxRange, everyShape_.size() == shapes.size());
-}
-
-std::optional<SceneHit> Scene::nearest(const std::vector<uint32_t>& among, const Eigen::Vector3d& o,
-                                       const Eigen::Vector3d& d, double maxRange,
-                                       bool boxTest) const {
+template <typename Indices>
+std::optional<SceneHit> Scene::nearest(const Indices& among, const Eigen::Vector3d& o,
+                                       const Eigen::Vector3d& d, double maxRange) const {
     // In the scene's order, each shape tested only below the nearest hit so far: of two shapes
     // at the same distance the first listed wins, whichever shapes are left out.
+    const bool boxTest = indexed();
     std::optional<ShapeHit> best;
     const Shape* bestShape = nullptr;
     double limit = maxRange;
@@ -234,13 +220,23 @@ std::optional<SceneHit> Scene::nearest(const std::vector<uint32_t>& among, const
                     best->u, best->v,         &materials[bestShape->material()]};
 }
 
+std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                         double maxRange) const {
+    return nearest(std::views::iota(uint32_t{0}, static_cast<uint32_t>(shapes.size())), o, d, maxRange);
+}
+
+std::optional<SceneHit> Scene::intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                         double maxRange, const std::vector<uint32_t>& among) const {
+    return nearest(among, o, d, maxRange);
+}
+
 void Scene::shapesInCone(const Eigen::Vector3d& apex, const Eigen::Vector3d& axis, double halfAngle,
                          double apexSlackM, std::vector<uint32_t>& out) const {
-    if (everyShape_.size() != shapes.size()) {
-        out = allShapeIndices();
+    out.clear();
+    if (!indexed()) {
+        for (uint32_t i = 0; i < shapes.size(); ++i) out.push_back(i);
         return;
     }
-    out.clear();
     for (uint32_t i = 0; i < spheres_.size(); ++i) {
         // A ray from within apexSlackM of the apex meets the sphere only if a ray from the apex
         // itself meets the sphere grown by apexSlackM. That one does only if its angle to the
@@ -254,12 +250,6 @@ void Scene::shapesInCone(const Eigen::Vector3d& apex, const Eigen::Vector3d& axi
         const double cosine = std::clamp(axis.dot(toCentre) / distance, -1.0, 1.0);
         if (std::acos(cosine) <= halfAngle + std::asin(radius / distance) + 1e-6) out.push_back(i);
     }
-}
-
-std::vector<uint32_t> Scene::allShapeIndices() const {
-    std::vector<uint32_t> all(shapes.size());
-    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    return all;
 }
 
 Eigen::AlignedBox3d Scene::bounds() const {

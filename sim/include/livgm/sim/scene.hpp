@@ -66,13 +66,16 @@ class Scene {
         Eigen::Vector3d centre;
         double radius;
     };
-    std::optional<SceneHit> nearest(const std::vector<uint32_t>& among, const Eigen::Vector3d& o,
-                                    const Eigen::Vector3d& d, double maxRange, bool boxTest) const;
-    std::vector<uint32_t> allShapeIndices() const;
+    // `among`: ascending shape indices, a vector or a range.
+    template <typename Indices>
+    std::optional<SceneHit> nearest(const Indices& among, const Eigen::Vector3d& o,
+                                    const Eigen::Vector3d& d, double maxRange) const;
+    // Whether index() has seen the shapes as they are; a scene put together by hand without it
+    // is still answered right, by testing every shape without the boxes.
+    bool indexed() const { return paddedBoxes_.size() == shapes.size(); }
 
     std::vector<PaddedBox> paddedBoxes_;
     std::vector<Sphere> spheres_;  // around each padded box
-    std::vector<uint32_t> everyShape_;  // 0, 1, ..., once indexed
 };
 
 // Reads a scene file; every error names the file, line and key.
