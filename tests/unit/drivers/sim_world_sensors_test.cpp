@@ -177,9 +177,10 @@ TEST_P(SimCameraPixels, AreTheRaysCastAgainstEveryShape) {
     auto d = smallCamera(200, 150, 110, "rgb8");  // a wide view: about 85 x 69 degrees
     d.exposureUs = 0;
     d.shutter = shutter;
-    // 4 ms a row, 0.6 s top to bottom: far slower than any sensor, so that a band of rows is
-    // taken from poses centimetres apart.
-    d.lineTimeUs = shutter == "rolling" ? 4000 : 0;
+    // 30 ms a row, 4.5 s top to bottom: far slower than any sensor, so that a band of 16 rows
+    // is taken from poses up to half a metre and tens of degrees apart. The tiles' cones must
+    // widen by that spread: without it every scene here loses pixels (4 ms a row did not show it).
+    d.lineTimeUs = shutter == "rolling" ? 30000 : 0;
     SimCamera camera(d, world);
     for (const int seconds : {4, 9, 15}) {
         const core::Stamp t = world->origin() + std::chrono::seconds(seconds);
