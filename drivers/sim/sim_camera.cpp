@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 #include <thread>
 
 namespace livgm::drivers::sim {
@@ -72,6 +73,35 @@ void writePixel(core::Image& image, Rendered format, uint32_t u, uint32_t v,
     }
 }
 
+// Within the exposure, each pixel takes one of this many poses spread over the exposure time,
+// chosen by a hash of the pixel: motion blurs the image as a long exposure does, for the cost
+// of one ray per pixel.
+constexpr int kStrata = 4;
+
+// One row's camera poses, one per exposure stratum.
+struct StrataPoses {
+    std::array<Eigen::Matrix3d, kStrata> rotations;
+    std::array<Eigen::Vector3d, kStrata> origins;
+};
+
+// How far a band's rows stray from its middle row, per stratum: the turn (radians) and shift
+// (metres) by which the cones of the middle row's tiles must widen to hold every row's rays.
+struct BandSpread {
+    std::array<double, kStrata> turn{}, shift{};
+};
+
+BandSpread spreadOf(std::span<const StrataPoses> rows, const StrataPoses& middle) {
+    BandSpread spread;
+    for (const StrataPoses& row : rows) {
+        for (int k = 0; k < kStrata; ++k) {
+            const Eigen::AngleAxisd step(middle.rotations[k].transpose() * row.rotations[k]);
+            spread.turn[k] = std::max(spread.turn[k], std::abs(step.angle()));
+            spread.shift[k] = std::max(spread.shift[k], (row.origins[k] - middle.origins[k]).norm());
+        }
+    }
+    return spread;
+}
+
 }  // namespace
 
 SimCamera::SimCamera(const core::CameraDescription& description, std::shared_ptr<const World> world)
@@ -102,16 +132,9 @@ void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, c
     const Rendered format = renderedOf(image.encoding);
     const bool depth = format == Rendered::Depth16;
     // Global shutter: every row at the stamp (mid-exposure). Rolling: row v read out at its
-    // own time around the stamp (which is the middle row's). Within the exposure, each pixel
-    // takes one of four poses spread over the exposure time, chosen by a hash of the pixel:
-    // motion blurs the image as a long exposure does, for the cost of one ray per pixel.
-    constexpr int kStrata = 4;
-    struct Poses {
-        std::array<Eigen::Matrix3d, kStrata> rotations;
-        std::array<Eigen::Vector3d, kStrata> origins;
-    };
+    // own time around the stamp (which is the middle row's).
     const auto posesFor = [&](uint32_t row) {
-        Poses p;
+        StrataPoses p;
         if (fixed) {
             p.rotations.fill(fixed->linear() * bodyFromCamera_.linear());
             p.origins.fill(*fixed * bodyFromCamera_.translation());
@@ -132,36 +155,28 @@ void SimCamera::renderBands(core::Stamp stamp, const Eigen::Isometry3d* fixed, c
         }
         return p;
     };
-    const Poses still = posesFor(image.height / 2);
-    std::array<Poses, RayTiles::kSize> rowPoses;
+    const StrataPoses still = posesFor(image.height / 2);
+    std::array<StrataPoses, RayTiles::kSize> rowPoses;
     std::array<std::vector<uint32_t>, kStrata> among;  // per stratum: the shapes a tile can see
     const ::livgm::sim::Scene& scene = world_->scene();
     for (uint32_t band = nextBand++; band < tiles_->rows(); band = nextBand++) {
         const uint32_t v0 = band * RayTiles::kSize,
                        v1 = std::min(image.height, v0 + RayTiles::kSize);
         for (uint32_t v = v0; v < v1; ++v) rowPoses[v - v0] = rolling ? posesFor(v) : still;
-        // Each stratum's cones start from the band's middle row; the other rows' poses differ
-        // from it by at most `turn` (radians) and `shift` (metres), which widen the cones.
-        const Poses& middle = rowPoses[(v1 - v0) / 2];
-        std::array<double, kStrata> turn{}, shift{};
-        for (uint32_t r = 0; rolling && r < v1 - v0; ++r) {
-            for (int k = 0; k < kStrata; ++k) {
-                const Eigen::AngleAxisd step(middle.rotations[k].transpose() *
-                                             rowPoses[r].rotations[k]);
-                turn[k] = std::max(turn[k], std::abs(step.angle()));
-                shift[k] =
-                    std::max(shift[k], (rowPoses[r].origins[k] - middle.origins[k]).norm());
-            }
-        }
+        // Each stratum's cones start from the band's middle row, widened by how far the band's
+        // other rows stray from it.
+        const StrataPoses& middle = rowPoses[(v1 - v0) / 2];
+        const BandSpread spread =
+            rolling ? spreadOf(std::span(rowPoses).first(v1 - v0), middle) : BandSpread{};
         for (uint32_t column = 0; column < tiles_->columns(); ++column) {
             const RayCone& cone = tiles_->cone(band, column);
             for (int k = 0; k < kStrata; ++k) {
                 scene.shapesInCone(middle.origins[k], middle.rotations[k] * cone.axis,
-                                   cone.halfAngle + turn[k], shift[k], among[k]);
+                                   cone.halfAngle + spread.turn[k], spread.shift[k], among[k]);
             }
             const uint32_t u0 = column * RayTiles::kSize, u1 = std::min(w, u0 + RayTiles::kSize);
             for (uint32_t v = v0; v < v1; ++v) {
-                const Poses& poses = rowPoses[v - v0];
+                const StrataPoses& poses = rowPoses[v - v0];
                 for (uint32_t u = u0; u < u1; ++u) {
                     const Eigen::Vector3d& ray = rays_[v * w + u];
                     const int k = static_cast<int>(((u * 73856093u) ^ (v * 19349663u)) % kStrata);
