@@ -135,7 +135,28 @@ Status McapWriter::open(std::unique_ptr<OutputFile> file, const McapWriterOption
     ByteWriter w(header);
     w.string(options.profile);
     w.string(options.library);
-    return writeRecord(Opcode::Header, header);
+    if (auto s = writeRecord(Opcode::Header, header); !s.isOk()) return s;
+    return keepRoomForSummary();
+}
+
+// The summary must fit when the disk is full: on a shared disk the space that a cut-back chunk
+// frees is often taken by another writer before close() needs it. So room for it is set aside
+// as the file grows, twice its size so far in steps of 64 KiB (few calls), and given back only
+// to write it.
+Status McapWriter::keepRoomForSummary() {
+    constexpr uint64_t kStep = 64 * 1024;
+    const uint64_t wanted = (2 * summaryBytesAtMost() + kStep - 1) / kStep * kStep;
+    if (wanted <= reservedBytes_) return Status::ok();
+    if (auto s = file_->reserve(wanted); !s.isOk()) return s;
+    reservedBytes_ = wanted;
+    return Status::ok();
+}
+
+uint64_t McapWriter::summaryBytesAtMost() const {
+    // Beyond the records kept: Data End, the statistics (10 bytes a channel), one summary
+    // offset per group and the footer, all well within the fixed part.
+    constexpr uint64_t kFixed = 1024;
+    return summaryRecordBytes_ + kFixed + 10 * channels_.size();
 }
 
 // All or nothing: a write that fails part-way (disk full) is cut back off the file, so the file
@@ -165,8 +186,11 @@ Result<uint16_t> McapWriter::addSchema(const std::string& name, const std::strin
                                        const std::string& data) {
     if (!file_) return Status(StatusCode::Internal, "McapWriter::addSchema before open");
     SchemaRecord schema{static_cast<uint16_t>(schemas_.size() + 1), name, encoding, data};
-    if (auto s = writeRecord(Opcode::Schema, schemaContent(schema)); !s.isOk()) return s;
+    const auto content = schemaContent(schema);
+    if (auto s = writeRecord(Opcode::Schema, content); !s.isOk()) return s;
     schemas_.push_back(schema);
+    summaryRecordBytes_ += kRecordPrefixSize + content.size();
+    if (auto s = keepRoomForSummary(); !s.isOk()) return s;
     return schema.id;
 }
 
@@ -178,9 +202,12 @@ Result<uint16_t> McapWriter::addChannel(const std::string& topic, uint16_t schem
         return Status(StatusCode::InvalidInput, "more than 65535 channels");
     ChannelRecord channel{static_cast<uint16_t>(channels_.size() + 1), schemaId, topic,
                           messageEncoding, metadata};
-    if (auto s = writeRecord(Opcode::Channel, channelContent(channel)); !s.isOk()) return s;
+    const auto content = channelContent(channel);
+    if (auto s = writeRecord(Opcode::Channel, content); !s.isOk()) return s;
     channels_.push_back(channel);
     statistics_.channelMessageCounts[channel.id] = 0;
+    summaryRecordBytes_ += kRecordPrefixSize + content.size();
+    if (auto s = keepRoomForSummary(); !s.isOk()) return s;
     return channel.id;
 }
 
@@ -190,7 +217,8 @@ Status McapWriter::addMetadata(const MetadataRecord& metadata) {
     if (auto s = writeRecord(Opcode::Metadata, metadataContent(metadata)); !s.isOk()) return s;
     metadataIndexes_.push_back({at, offset_ - at, metadata.name});
     ++statistics_.metadataCount;
-    return Status::ok();
+    summaryRecordBytes_ += kRecordPrefixSize + metadataIndexContent(metadataIndexes_.back()).size();
+    return keepRoomForSummary();
 }
 
 Status McapWriter::write(uint16_t channelId, uint32_t sequence, uint64_t logTime,
@@ -296,9 +324,12 @@ Status McapWriter::writeChunk(ChunkJob& job) {
     for (const auto& [channelId, entries] : job.messageIndex) {
         statistics_.channelMessageCounts[channelId] += entries.size();
     }
+    summaryRecordBytes_ += kRecordPrefixSize + chunkIndexContent(index).size();
     chunkIndexes_.push_back(std::move(index));
     ++statistics_.chunkCount;
-    return Status::ok();
+    // The chunk is on disk and counted; a disk too full to keep room for the summary stops
+    // the recording here, while the room set aside so far still holds the summary.
+    return keepRoomForSummary();
 }
 
 Status McapWriter::close() {
@@ -311,10 +342,17 @@ Status McapWriter::close() {
     while (auto job = pipeline_->takeOldest(true)) {
         if (Status s = writeChunk(*job); !s.isOk() && lastChunk.isOk()) lastChunk = s;
     }
+    file_->releaseReserve();  // now the summary's room
 
     std::vector<uint8_t> dataEnd;
     ByteWriter(dataEnd).put<uint32_t>(crc_);
-    if (auto s = writeRecord(Opcode::DataEnd, dataEnd); !s.isOk()) return finishFile(s);
+    const auto leftWithoutIndex = [&](const Status& s) {
+        return Status(s.code(), s.message() + "; " + file_->path() +
+                                    " is left without its index: livgm log recover makes it whole");
+    };
+    if (auto s = writeRecord(Opcode::DataEnd, dataEnd); !s.isOk()) {
+        return finishFile(leftWithoutIndex(s));
+    }
 
     // Summary: records grouped by opcode, each group located by a Summary Offset record.
     const uint64_t summaryStart = offset_;
@@ -356,8 +394,8 @@ Status McapWriter::close() {
     footer.insert(footer.end(), std::begin(kMcapMagic), std::end(kMcapMagic));
     summary.insert(summary.end(), footer.begin(), footer.end());
 
-    Status s = writeBytes(summary);
-    return finishFile(lastChunk.isOk() ? s : lastChunk);
+    if (Status s = writeBytes(summary); !s.isOk()) return finishFile(leftWithoutIndex(s));
+    return finishFile(lastChunk);
 }
 
 Status McapWriter::finishFile(Status status) {

@@ -2,6 +2,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <filesystem>
+
 #include <cerrno>
 #include <condition_variable>
 #include <cstring>
@@ -31,11 +34,29 @@ std::string hintFor(int error) {
     }
 }
 
+// A file without a name in `directory`: its space goes back to the filesystem when it is closed,
+// or when the process dies, so a crash leaves nothing behind. O_TMPFILE where the filesystem
+// has it; elsewhere (vfat on an SD card) a named file unlinked at once.
+int openUnnamedFileIn(const std::string& directory) {
+    const int fd = ::open(directory.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    if (fd >= 0 || (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)) return fd;
+    std::string name = directory + "/.livgm-reserve-XXXXXX";
+    const int named = ::mkostemp(name.data(), O_CLOEXEC);
+    if (named >= 0) ::unlink(name.c_str());
+    return named;
+}
+
+std::string directoryOf(const std::string& path) {
+    const std::string parent = std::filesystem::path(path).parent_path().string();
+    return parent.empty() ? "." : parent;
+}
+
 class PosixOutputFile final : public OutputFile {
   public:
     PosixOutputFile(int fd, std::string path) : fd_(fd), path_(std::move(path)) {}
     ~PosixOutputFile() override {
         stopSyncer();
+        releaseReserve();
         if (fd_ >= 0) ::close(fd_);
     }
 
@@ -67,7 +88,23 @@ class PosixOutputFile final : public OutputFile {
         if (::lseek(fd_, static_cast<off_t>(size), SEEK_SET) < 0) return failure("seeking in");
         return Status::ok();
     }
+    Status reserve(uint64_t bytes) override {
+        if (reserveFd_ < 0) reserveFd_ = openUnnamedFileIn(directoryOf(path_));
+        if (reserveFd_ < 0) return fileError("making room for the index beside", path_, errno);
+        // posix_fallocate returns the error instead of setting errno.
+        const int error = ::posix_fallocate(reserveFd_, 0, static_cast<off_t>(bytes));
+        if (error != 0) return fileError("setting aside room for the index of", path_, error);
+        return Status::ok();
+    }
+    void releaseReserve() override {
+        if (reserveFd_ < 0) return;
+        // The blocks are free once ftruncate returns; close alone may free them later.
+        (void)::ftruncate(reserveFd_, 0);
+        ::close(reserveFd_);
+        reserveFd_ = -1;
+    }
     Status close() override {
+        releaseReserve();
         if (fd_ < 0) return Status::ok();
         stopSyncer();
         if (Status s = takeSyncerError(); !s.isOk()) {
@@ -117,6 +154,7 @@ class PosixOutputFile final : public OutputFile {
 
     int fd_;
     std::string path_;
+    int reserveFd_ = -1;  // the unnamed file that holds the space set aside
     std::thread syncer_;
     std::mutex syncMutex_;
     std::condition_variable syncWanted_;

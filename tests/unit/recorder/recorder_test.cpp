@@ -222,8 +222,8 @@ TEST(Recorder, SplitsByDurationOfReceiveTime) {
     EXPECT_EQ(imuInFirst, 600u);
 }
 
-TEST(Recorder, ADiskThatFillsUpStopsTheRecordingCleanly) {
-    testing::DiskFaults disk;
+// Records 2100 messages onto a 300 kB disk; the file must end complete and indexed.
+void expectACleanStopOnAFullDisk(testing::DiskFaults& disk) {
     disk.capacityBytes = 300'000;
     core::Bus bus;
     RecorderOptions options;
@@ -254,6 +254,19 @@ TEST(Recorder, ADiskThatFillsUpStopsTheRecordingCleanly) {
     EXPECT_EQ(back.report.statistics->messageCount, counters.messagesWritten);
     // Nothing vanishes uncounted: written + lost = everything the recorder was given.
     EXPECT_EQ(counters.messagesWritten + counters.messagesLost, 2100u);
+}
+
+TEST(Recorder, ADiskThatFillsUpStopsTheRecordingCleanly) {
+    testing::DiskFaults disk;
+    expectACleanStopOnAFullDisk(disk);
+}
+
+// The failed chunk's space is gone before the summary is written (another writer on the disk
+// took it): the room set aside for the summary still makes the file complete.
+TEST(Recorder, AFullDiskWhoseFreedSpaceAnotherWriterTakesStillGetsACompleteLog) {
+    testing::DiskFaults disk;
+    disk.freedSpaceIsTaken = true;
+    expectACleanStopOnAFullDisk(disk);
 }
 
 TEST(Recorder, RefusesToStartBelowTheFreeSpaceMinimum) {

@@ -99,6 +99,8 @@ class McapWriter {
     core::Status writeChunk(ChunkJob& job);
     core::Status writeRecord(Opcode opcode, std::span<const uint8_t> content);
     core::Status finishFile(core::Status status);
+    core::Status keepRoomForSummary();
+    uint64_t summaryBytesAtMost() const;
 
     std::unique_ptr<OutputFile> file_;
     McapWriterOptions options_;
@@ -113,6 +115,9 @@ class McapWriter {
     std::unique_ptr<ChunkJob> open_;  // the chunk being filled
     std::unique_ptr<ChunkPipeline> pipeline_;
     uint64_t lostMessages_ = 0;
+    // Schema, channel, chunk index and metadata index records as the summary will repeat them.
+    uint64_t summaryRecordBytes_ = 0;
+    uint64_t reservedBytes_ = 0;  // set aside on the disk for the summary (OutputFile::reserve)
 };
 
 }  // namespace livgm::recorder

@@ -25,6 +25,12 @@ class OutputFile {
     virtual core::Status syncSoon() { return sync(); }
     // Cuts the file back to `size` bytes: how a writer takes back a half-written record.
     virtual core::Status truncate(uint64_t size) = 0;
+    // Sets disk space aside, `bytes` in all (a call may only grow it), that no write of this
+    // or any other file can take: the room a log's index needs when the disk fills up with
+    // data and the space a cut-back write frees is taken by another writer first.
+    virtual core::Status reserve(uint64_t bytes) = 0;
+    // Gives the space set aside back to the filesystem, for this file's next writes.
+    virtual void releaseReserve() = 0;
     virtual core::Status close() = 0;
     virtual const std::string& path() const = 0;
 };
