@@ -192,6 +192,7 @@ void AravisCamera::close(bool answers) {
         earlierCompleted_ = status_.completed, earlierFailures_ = status_.failures;
         earlierUnderruns_ = status_.underruns, earlierMissing_ = status_.missingPackets;
         earlierResent_ = status_.resentPackets, earlierMissingFrames_ = status_.missingFrames;
+        earlierResendRequests_ = status_.resendRequests;
     }
     g_signal_handlers_disconnect_by_data(arv_camera_get_device(camera_), this);
     GError* error = nullptr;
@@ -390,10 +391,13 @@ void AravisCamera::readStreamStatistics() {
     if (!stream_) return;
     guint64 completed = 0, failures = 0, underruns = 0;
     arv_stream_get_statistics(stream_, &completed, &failures, &underruns);
-    guint64 resent = 0, missing = 0, missingFrames = 0;
+    guint64 resent = 0, missing = 0, missingFrames = 0, resendRequests = 0;
     if (ARV_IS_GV_STREAM(stream_)) {
         arv_gv_stream_get_statistics(ARV_GV_STREAM(stream_), &resent, &missing);
         missingFrames = arv_stream_get_info_uint64_by_name(stream_, "n_missing_frames");
+        // What the driver asked for again: a camera that serves resends moves resent too
+        // (Aravis 0.8's fake camera answers a resend request with nothing).
+        resendRequests = arv_stream_get_info_uint64_by_name(stream_, "n_resend_requests");
     }
     std::lock_guard lock(statusMutex_);
     status_.completed = earlierCompleted_ + completed;
@@ -402,6 +406,7 @@ void AravisCamera::readStreamStatistics() {
     status_.missingPackets = earlierMissing_ + missing;
     status_.resentPackets = earlierResent_ + resent;
     status_.missingFrames = earlierMissingFrames_ + missingFrames;
+    status_.resendRequests = earlierResendRequests_ + resendRequests;
 }
 
 void AravisCamera::publishStatus(bool force) {

@@ -85,6 +85,7 @@ class AravisCamera final : public Device {
     // Counters of earlier connections: Aravis's own restart with each stream.
     uint64_t earlierCompleted_ = 0, earlierFailures_ = 0, earlierUnderruns_ = 0;
     uint64_t earlierMissing_ = 0, earlierResent_ = 0, earlierMissingFrames_ = 0;
+    uint64_t earlierResendRequests_ = 0;
 
     mutable std::mutex statusMutex_;
     core::CameraStatus status_;

@@ -23,3 +23,6 @@ int64 last_receive_time_ns
 int64 clock_offset_ns
 float64 temperature_c
 string last_error
+# Packets the driver asked the camera to send again (GigE Vision); resent_packets counts those that
+# came. Logs written before this field end at last_error.
+uint64 resend_requests

@@ -172,6 +172,7 @@ std::vector<uint8_t> encodeCdr(const core::CameraStatus& s) {
     w.put<int64_t>(s.clockOffsetNs);
     w.put<double>(s.temperatureC);
     w.string(s.lastError);
+    w.put<uint64_t>(s.resendRequests);
     return w.take();
 }
 
@@ -376,6 +377,9 @@ std::optional<core::CameraStatus> decodeCameraStatus(std::span<const uint8_t> cd
     s.temperatureC = r.get<double>();
     s.lastError = r.string();
     if (!r.ok()) return std::nullopt;
+    // Logs written before resend_requests end here.
+    const uint64_t resendRequests = r.get<uint64_t>();
+    if (r.ok()) s.resendRequests = resendRequests;
     return s;
 }
 

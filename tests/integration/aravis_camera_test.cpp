@@ -226,10 +226,15 @@ TEST(AravisCamera, AFrameWithLostPacketsIsCountedAndNeverPublished) {
     expectGoodFrames(seen, 15);
     const auto s = camera.status();
     const uint64_t failed = core::failedBuffers(s);
-    std::printf("lost ratio 0.2 %%: %zu frames published, %llu failed, %llu packets missing, %llu resent\n",
+    std::printf("lost ratio 0.2 %%: %zu frames published, %llu failed, %llu packets missing, %llu asked "
+                "for again, %llu resent\n",
                 seen.images.size(), static_cast<unsigned long long>(failed),
-                static_cast<unsigned long long>(s.missingPackets), static_cast<unsigned long long>(s.resentPackets));
+                static_cast<unsigned long long>(s.missingPackets),
+                static_cast<unsigned long long>(s.resendRequests), static_cast<unsigned long long>(s.resentPackets));
     EXPECT_GT(s.missingPackets, 0u);
+    // The driver asks for what it missed. Aravis 0.8's fake camera does not serve resend
+    // requests (its GVCP handler has no PACKET_RESEND case), so nothing comes back from it.
+    EXPECT_GT(s.resendRequests, 0u);
     EXPECT_GT(failed, 0u);
     // Every buffer the stream finished is either published or counted (but for those still in
     // the pool's queue when the stream stopped).

@@ -58,7 +58,7 @@ const golden = {
     missing_packet_frames: 1n, aborted: 0n, size_mismatches: 0n, malformed: 0n,
     missing_packets: 17n, resent_packets: 16n, reconnects: 1n,
     last_frame_id: 2999, last_device_time_ns: 123456789012n, last_receive_time_ns: 1700000000123456789n,
-    clock_offset_ns: -42n, temperature_c: 41.5, last_error: "",
+    clock_offset_ns: -42n, temperature_c: 41.5, last_error: "", resend_requests: 18n,
   }],
   frame_info: [ownType("FrameInfo.msg"), {
     header: { ...header, frame_id: "camera" },

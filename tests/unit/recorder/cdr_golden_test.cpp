@@ -124,6 +124,7 @@ core::CameraStatus goldenCameraStatus() {
     s.missingPacketFrames = 1, s.missingPackets = 17, s.resentPackets = 16, s.reconnects = 1;
     s.lastFrameId = 2999, s.lastDeviceTimeNs = 123456789012, s.lastReceiveTimeNs = 1700000000123456789;
     s.clockOffsetNs = -42, s.temperatureC = 41.5;
+    s.resendRequests = 18;
     return s;
 }
 
@@ -137,8 +138,18 @@ TEST(CdrGolden, CameraStatus) {
     EXPECT_EQ(back->resentPackets, 16u);
     EXPECT_EQ(back->clockOffsetNs, -42);
     EXPECT_EQ(back->temperatureC, 41.5);
-    for (size_t n = 0; n < bytes.size(); n += 7) {
-        EXPECT_FALSE(decodeCameraStatus(std::span(bytes).first(n)).has_value()) << n;
+    EXPECT_EQ(back->resendRequests, 18u);
+    // A log from before resend_requests ends at last_error, within the 8 bytes of padding and
+    // the u64 before the end: it still decodes, with no requests; anything shorter does not.
+    size_t oldEnd = 0;
+    while (oldEnd < bytes.size() && !decodeCameraStatus(std::span(bytes).first(oldEnd))) ++oldEnd;
+    EXPECT_GT(oldEnd + 16, bytes.size());
+    EXPECT_LE(oldEnd + 8, bytes.size());
+    for (size_t n = oldEnd; n < bytes.size(); ++n) {
+        const auto cut = decodeCameraStatus(std::span(bytes).first(n));
+        ASSERT_TRUE(cut.has_value()) << n;
+        EXPECT_EQ(cut->resendRequests, 0u) << n;
+        EXPECT_EQ(cut->resentPackets, 16u) << n;
     }
 }
 

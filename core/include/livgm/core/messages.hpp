@@ -135,6 +135,7 @@ struct CameraStatus {
     int64_t clockOffsetNs = 0;      // rig time minus device time, as the clock model has it
     double temperatureC = 0;        // NaN where the camera reports none
     std::string lastError;
+    uint64_t resendRequests = 0;  // packets asked for again; resentPackets: those that came
 };
 
 // The buffers a camera's stream failed (timed out, missing packets, aborted, wrong size): the one
