@@ -45,6 +45,34 @@ Line fitLine(const std::vector<double>& x, const std::vector<double>& y) {
     return line;
 }
 
+// The slope of the line under every point that runs closest to them (Moon, Skelly and Towsley,
+// "Estimation and removal of clock skew from network delay measurements", INFOCOM 1999): the
+// edge of the points' lower convex hull above their mean x. A delay only ever adds, so the
+// points that sit higher than the line (a busier second) do not tilt it, as they tilt a least
+// squares line. x ascending.
+double lowerEnvelopeSlope(const std::vector<double>& x, const std::vector<double>& y) {
+    std::vector<size_t> hull;
+    for (size_t i = 0; i < x.size(); ++i) {
+        // Pop while the last hull point lies on or above the chord from the one before to i.
+        while (hull.size() >= 2) {
+            const size_t a = hull[hull.size() - 2], b = hull.back();
+            const double cross = (x[b] - x[a]) * (y[i] - y[a]) - (y[b] - y[a]) * (x[i] - x[a]);
+            if (cross > 0) break;
+            hull.pop_back();
+        }
+        hull.push_back(i);
+    }
+    if (hull.size() < 2) return 0;
+    double mean = 0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(x.size());
+    for (size_t k = 1; k < hull.size(); ++k) {
+        const size_t a = hull[k - 1], b = hull[k];
+        if (x[b] >= mean || k + 1 == hull.size()) return (y[b] - y[a]) / (x[b] - x[a]);
+    }
+    return 0;
+}
+
 }  // namespace
 
 void MinDelayClock::observe(int64_t deviceNs, core::Stamp host) {
@@ -101,6 +129,8 @@ void MinDelayClock::refit() {
         x.push_back(static_cast<double>(w->deviceNs - newest.deviceNs));
         y.push_back(static_cast<double>(w->offsetNs - newest.offsetNs));
     }
+    // Least squares for the scatter (the uncertainty, the outlier limit); the lower envelope for
+    // the drift.
     Line line = fitLine(x, y);
     double ss = 0;
     for (size_t i = 0; i < x.size(); ++i) {
@@ -111,6 +141,7 @@ void MinDelayClock::refit() {
     // A drift needs a few seconds to be told from the windows' scatter; until then, and for a
     // slope no quartz clock has, the clocks are taken to run together.
     const double span = x.empty() ? 0 : -x.front();
+    line.slope = lowerEnvelopeSlope(x, y);
     if (x.size() < kDriftWindows || span < 4e9 || std::abs(line.slope) > kLargestDrift) line.slope = 0;
     // Every pair was late, never early: the line goes under all of them (the lower envelope),
     // not through their middle, so no stamp it gives is later than that pair's arrival.

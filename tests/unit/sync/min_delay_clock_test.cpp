@@ -52,6 +52,29 @@ TEST(MinDelayClock, FindsOffsetWithin100usAndDriftWithin1ppm) {
     EXPECT_EQ(e.pairs, 3600u);
 }
 
+// Busy seconds raise every pair's delay for a while (the start of a recording, a burst of disk
+// writes) by less than the outlier limit: the drift must not tilt towards them. (A least
+// squares line through the windows' minima read 5.0 ppm off here; the recorded simulated rig
+// showed the same, 1.2 ppm over 30 s, until the drift came from the lower envelope.)
+TEST(MinDelayClock, SecondsOfRaisedDelayDoNotTiltTheDrift) {
+    const DriftingDevice device;
+    MinDelayClock clock;
+    std::mt19937_64 random(3);
+    std::exponential_distribution<double> delay(1.0 / 30'000);
+    int64_t lastDevice = 0;
+    for (int i = 0; i < 200 * 30; ++i) {  // 30 s of a LiDAR's IMU packets
+        const int64_t rig = device.epoch + 1'000'000'000 + int64_t{i} * 5'000'000;
+        const bool busy = i < 200 * 8;    // the first 8 s: every pair 120 us later
+        lastDevice = device.deviceAt(rig);
+        const int64_t late = 20'000 + (busy ? 120'000 : 0) + static_cast<int64_t>(delay(random));
+        clock.observe(lastDevice, core::Stamp::fromNanoseconds(rig + late));
+    }
+    const auto e = clock.estimate();
+    EXPECT_NEAR(e.driftPpm, 50, 0.5);
+    const int64_t truth = device.rigAt(lastDevice) - lastDevice;
+    EXPECT_NEAR(static_cast<double>(clock.toRig(lastDevice)->nanoseconds() - lastDevice), static_cast<double>(truth), 30'000);
+}
+
 TEST(MinDelayClock, AWindowWhoseEveryPairWasDelayedIsRejected) {
     MinDelayClock clock;
     const int64_t rig0 = 1'797'000'000'000'000'000;
