@@ -132,6 +132,12 @@ core::ExposureStamp TriggerMatcher::match(uint32_t frameId, core::Stamp estimate
     lastEdgeNs_ = edge.rigNs;
     tentative_ = acquired;
     unmatchedRun_ = 0;
+    if (acquired) {
+        // Until the next frame confirms the latency, the edge is a guess: a camera's own frame
+        // 12 ms before an edge would take that edge. The frame is flagged, stamped at the edge.
+        ++counters_.unmatched;
+        return {core::Stamp::fromNanoseconds(edge.rigNs), false, 0};
+    }
     ++counters_.matched;
     return {core::Stamp::fromNanoseconds(edge.rigNs), true, edge.sequence};
 }

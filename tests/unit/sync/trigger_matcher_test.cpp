@@ -2,12 +2,15 @@
 // Frames against trigger edges on a simulated rig with every fault the issue names: a camera
 // that loses 1 % of its frames, edges the camera missed, edge records lost, duplicated and
 // spurious edges, a camera clock 3 ms off and 50 ppm fast, the frame ids' 16-bit wrap, a camera
-// restart and a sync service restart. Every frame whose edge was recorded must get exactly that edge; a frame whose edge
-// was not must be flagged, never given a neighbour's.
+// restart and a sync service restart. Every frame whose edge was recorded must get exactly that
+// edge, except the one frame that starts each acquisition (at the start and after the camera's
+// restart), which is flagged and stamped at its edge until the next frame confirms the latency;
+// a frame whose edge was not recorded must be flagged, never given a neighbour's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "livgm/sync/min_delay_clock.hpp"
 #include "livgm/sync/trigger_matcher.hpp"
@@ -42,7 +45,8 @@ TEST(TriggerMatcher, EveryFrameGetsItsOwnEdgeThroughEveryFault) {
     };
     // The camera's 16-bit frame ids start near their wrap, which comes after about 10 s.
     uint32_t sequence = 0, frameId = 65'300;
-    size_t checked = 0, flagged = 0, lostRecords = 0;
+    size_t checked = 0, flagged = 0, lostRecords = 0, acquiring = 0;
+    bool acquisition = true;  // the matcher knows nothing of the camera yet
     for (int n = 0; n < 30 * 60; ++n) {
         const int64_t planned = start + n * 1'000'000'000LL / 30;
         if (n == 30 * 45) sequence = 0;  // the sync service restarted: sequences from 1 again
@@ -51,6 +55,7 @@ TEST(TriggerMatcher, EveryFrameGetsItsOwnEdgeThroughEveryFault) {
             frameId = 0, cameraEpoch = planned - 1'000'000;
             cameraClock->reset();
             matcher.cameraRestarted();
+            acquisition = true;
         }
         const int64_t edge = planned + static_cast<int64_t>(jitter(random));
         const bool recordLost = u(random) < 0.003;
@@ -73,16 +78,22 @@ TEST(TriggerMatcher, EveryFrameGetsItsOwnEdgeThroughEveryFault) {
             flagged += !stamp.matched;
             continue;
         }
+        EXPECT_EQ(stamp.stamp.nanoseconds(), edge) << "edge " << n;
+        if (std::exchange(acquisition, false)) {
+            EXPECT_FALSE(stamp.matched) << "the frame that starts an acquisition, edge " << n;
+            ++acquiring;
+            continue;
+        }
         ++checked;
         EXPECT_TRUE(stamp.matched) << "edge " << n;
-        EXPECT_EQ(stamp.stamp.nanoseconds(), edge) << "edge " << n;
     }
     EXPECT_GT(checked, 1700u);
     EXPECT_GE(lostRecords, 1u);
     EXPECT_EQ(flagged, lostRecords);
+    EXPECT_EQ(acquiring, 2u);
     const auto c = matcher.counters();
     EXPECT_EQ(c.matched, checked);
-    EXPECT_EQ(c.unmatched, lostRecords);
+    EXPECT_EQ(c.unmatched, lostRecords + acquiring);
 }
 
 TEST(TriggerMatcher, AFrameWithNoEdgeNearIsFlaggedWithItsFallbackStamp) {
@@ -114,13 +125,16 @@ TEST(TriggerMatcher, ACamerasOwnFirstFrameOffTheGridDoesNotShiftTheLock) {
         TriggerMatcher matcher("camera_trigger", kTenHz);
         uint32_t sequence = 0;
         for (int k = 0; k < 10; ++k) matcher.addEdge(edgeRecord(++sequence, t0 + k * kTenHz));
-        (void)matcher.match(1, core::Stamp::fromNanoseconds(t0 + 9 * kTenHz + ownFrameAt));
+        // The camera's own frame takes no edge: it is flagged.
+        EXPECT_FALSE(matcher.match(1, core::Stamp::fromNanoseconds(t0 + 9 * kTenHz + ownFrameAt)).matched);
         for (int k = 10; k < 40; ++k) {
             const int64_t edge = t0 + k * kTenHz;
             matcher.addEdge(edgeRecord(++sequence, edge));
             // Exposed by its edge: the camera's stamp 2 ms before it (its own line fires early).
             const auto stamp = matcher.match(static_cast<uint32_t>(k - 8), core::Stamp::fromNanoseconds(edge - 2'000'000));
-            ASSERT_TRUE(stamp.matched) << "own frame at +" << ownFrameAt / 1'000'000 << " ms, frame " << k;
+            // The first exposed frame does not confirm the own frame's latency, so it acquires
+            // again and is flagged (stamped at its edge); every frame after it is matched.
+            if (k > 10) ASSERT_TRUE(stamp.matched) << "own frame at +" << ownFrameAt / 1'000'000 << " ms, frame " << k;
             EXPECT_EQ(stamp.stamp.nanoseconds(), edge) << "own frame at +" << ownFrameAt / 1'000'000 << " ms, frame " << k;
         }
     }
