@@ -4,6 +4,7 @@
 add_library(livgm_sync STATIC
     src/clock_board.cpp
     src/edge_capture.cpp
+    src/edge_faults.cpp
     src/edge_generator.cpp
     src/fake_gpio_chip.cpp
     src/gpio_chip.cpp

@@ -47,6 +47,10 @@ add_test(NAME sim_rig_chain_and_replay
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_rig_chain.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_rig_chain)
 set_tests_properties(sim_rig_chain_and_replay PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 300)
+add_test(NAME sim_rig_sync_faults
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_rig_faults.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_rig_faults)
+set_tests_properties(sim_rig_sync_faults PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 200)
 add_test(NAME demo_short
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/demo)

@@ -31,6 +31,16 @@ bool isIpv4(const std::string& text) {
     return parts == 4;
 }
 
+SimulatedClock readSimulatedClock(ConfigMap& simulator) {
+    SimulatedClock clock;
+    if (auto c = simulator.optionalMap("clock")) {
+        clock.driftPpm = c->optionalNumber("drift_ppm", -500, 500, 0);
+        clock.offsetNs = static_cast<int64_t>(c->optionalNumber("offset_ms", -1000, 1000, 0) * 1e6);
+        c->finish();
+    }
+    return clock;
+}
+
 std::string readIpv4(ConfigMap& map, const std::string& key, const std::string& fallback) {
     const std::string ip = map.optionalString(key, fallback);
     if (!ip.empty() && !isIpv4(ip))
@@ -60,6 +70,11 @@ LivoxSettings readLivox(ConfigMap& map) {
             sim->optionalNumber("init_seconds", 0, 60, livox.simulator.initSeconds);
         livox.simulator.timeSync =
             sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
+        livox.simulator.clock = readSimulatedClock(*sim);
+        if (!livox.simulator.clock.ideal() && livox.simulator.timeSync != "none") {
+            sim->fail("clock", "a device synced by " + livox.simulator.timeSync +
+                                   " stamps in rig time: its own clock shows only with time_sync: none");
+        }
         sim->finish();
     }
     return livox;
@@ -208,6 +223,8 @@ AravisSettings readAravis(ConfigMap& map) {
         a.simulator.enabled = true;
         a.simulator.ip = readIpv4(*sim, "ip", a.simulator.ip);
         a.simulator.serial = sim->optionalString("serial", a.simulator.serial);
+        a.simulator.missedTriggers = sim->optionalNumber("missed_triggers", 0, 0.5, 0);
+        a.simulator.clock = readSimulatedClock(*sim);
         if (a.simulator.serial.empty() || a.simulator.serial.size() > 15) {
             sim->fail("serial", "a GigE Vision serial number has 1 to 15 characters");
         }
@@ -219,7 +236,13 @@ AravisSettings readAravis(ConfigMap& map) {
         a.previewRateHz = preview->optionalNumber("rate_hz", 0.1, 100, a.previewRateHz);
         preview->finish();
     }
-    a.deviceClock = map.optionalChoice("device_clock", {"free", "rig"}, a.simulator.enabled ? "rig" : "free");
+    // A simulator stamps in rig time unless it is given a clock of its own.
+    const bool simulatedOwnClock = a.simulator.enabled && !a.simulator.clock.ideal();
+    const bool rigClock = a.simulator.enabled && !simulatedOwnClock;
+    a.deviceClock = map.optionalChoice("device_clock", {"free", "rig"}, rigClock ? "rig" : "free");
+    if (simulatedOwnClock && a.deviceClock == "rig") {
+        map.fail("device_clock", "the simulated camera has a clock of its own (simulator.clock): device_clock: free");
+    }
     return a;
 }
 

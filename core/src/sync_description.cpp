@@ -64,6 +64,15 @@ SyncDescription readSyncDescription(ConfigMap& map) {
         s.ptp.offsetLimitNs = static_cast<int64_t>(p->optionalNumber("offset_limit_us", 0.1, 1e6, 100) * 1000);
         p->finish();
     }
+    if (auto f = map.optionalMap("fake_faults")) {
+        if (s.gpioChip != "fake") f->fail("fake_faults", "faults are injected into the fake chip's edges only (gpio_chip: fake)");
+        if (!s.cameraTrigger.enabled) f->fail("fake_faults", "the faults are in the camera trigger's edges: add `camera_trigger:`");
+        s.fakeFaults.lostEdges = f->optionalNumber("lost_edges", 0, 0.5, 0);
+        s.fakeFaults.duplicatedEdges = f->optionalNumber("duplicated_edges", 0, 0.5, 0);
+        s.fakeFaults.spuriousEdges = f->optionalNumber("spurious_edges", 0, 0.5, 0);
+        s.fakeFaults.seed = static_cast<uint64_t>(f->optionalInteger("seed", 0, INT32_MAX, 1));
+        f->finish();
+    }
     s.realtimePriority = static_cast<int>(map.optionalInteger("realtime_priority", 0, 99, s.realtimePriority));
     s.spinNs = map.optionalInteger("spin_us", 0, 5000, 500) * 1000;
     const bool needsChip = s.cameraTrigger.enabled || s.pps.enabled || !s.captures.empty();

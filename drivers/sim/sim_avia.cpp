@@ -366,7 +366,8 @@ void SimAvia::stamp(PacketHeader& header, core::Stamp t) const {
             encodeU64Timestamp(static_cast<uint64_t>(t.nanoseconds() - *ppsEdge), header.timestamp);
             break;
         default:
-            encodeU64Timestamp(static_cast<uint64_t>((t - powerOn_).count()), header.timestamp);
+            encodeU64Timestamp(static_cast<uint64_t>(options_.clock.deviceNs((t - powerOn_).count())),
+                               header.timestamp);
             break;
     }
 }
@@ -476,7 +477,8 @@ void SimAvia::dataLoop() {
 }
 
 std::map<std::string, uint64_t> SimAvia::counters() const {
-    return {{"broadcasts", broadcasts_.load()},
+    return {{"clock_power_on_ns", static_cast<uint64_t>(powerOn_.nanoseconds())},  // its clock's truth
+            {"broadcasts", broadcasts_.load()},
             {"packets_sent", packets_.load()},
             {"imu_sent", imuPackets_.load()},
             {"commands", commands_.load()},
@@ -549,6 +551,7 @@ core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
     o.extrinsic = spec.extrinsic;
     o.rangeNoiseM = spec.rangeNoiseM;
     o.ppsFromSync = spec.ppsFromSync;
+    o.clock = spec.clock;
     return std::unique_ptr<SimulatedAvia>(std::make_unique<sim::SimAvia>(o, std::move(world)));
 }
 

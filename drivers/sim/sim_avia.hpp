@@ -41,6 +41,7 @@ struct SimAviaOptions {
     // device counts from power-up again and reports its time sync abnormal. Otherwise the PPS is
     // assumed on every whole second of rig time.
     bool ppsFromSync = false;
+    core::SimulatedClock clock;  // its free-running clock (time_sync none) against rig time
 };
 
 // Thread-safe: the fault controls may be called from any thread while it runs.

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <regex>
 
 #include "../camera/pixel_format.hpp"
@@ -101,29 +102,72 @@ core::Status SimGigeCamera::start() {
 
 core::Status SimGigeCamera::stop() {
     stopTriggers_ = true;
+    if (line_) line_->rose.notify_all();
     if (triggerLine_.joinable()) triggerLine_.join();
     if (state_ == DeviceState::Running) state_ = DeviceState::Configured;
     return core::Status::ok();
 }
 
+// Aravis 0.8's fake looks for a software trigger once a period, on its own grid of the rig
+// clock, which is the trigger's grid: a trigger set at the edge has just missed that look and is
+// served at the next one. So this camera exposes one period after the edge that fires it, at the
+// next edge's time, with its trigger set a little before the fake's look there; an edge that
+// never comes (skipped, the service stopped) leaves a frame out.
+bool SimGigeCamera::connectTriggerInput(core::ClockProvider& lines) {
+    auto input = std::make_shared<LineInput>();
+    const auto periodNs = static_cast<int64_t>(std::llround(1e9 / description_.rateHz));
+    // On the thread that drives the line: only note what the edge asks for.
+    const auto onRise = [weak = std::weak_ptr<LineInput>(input), periodNs](core::Stamp rise) {
+        const auto in = weak.lock();
+        if (!in) return;
+        const int64_t grid = (rise.nanoseconds() + periodNs / 2) / periodNs * periodNs;
+        {
+            std::lock_guard lock(in->mutex);
+            in->pending.push_back(grid + periodNs - kTriggerLeadNs);
+        }
+        in->rose.notify_one();
+    };
+    if (!lines.connectCameraTriggerInput(onRise)) return false;
+    line_ = std::move(input);
+    spdlog::info("{}: Line0 is the rig's trigger line (the sync service's fake chip)", name_);
+    return true;
+}
+
+
+std::optional<int64_t> SimGigeCamera::nextTriggerAt(int64_t periodNs) {
+    if (line_) {
+        std::unique_lock lock(line_->mutex);
+        // In slices, so that stop() is not kept waiting for an edge that does not come.
+        while (line_->pending.empty()) {
+            if (stopTriggers_) return std::nullopt;
+            line_->rose.wait_for(lock, std::chrono::milliseconds(50));
+        }
+        const int64_t at = line_->pending.front();
+        line_->pending.pop_front();
+        return at;
+    }
+    // The camera's own timer: the next edge on the rig clock's grid of the period
+    // (CLOCK_REALTIME is rig time), the trigger set a little before the fake's look there:
+    // set at the edge itself, it races the fake's loop and loses whole periods.
+    while (!stopTriggers_) {
+        const int64_t now = core::rigNow().nanoseconds();
+        const int64_t set = ((now + kTriggerLeadNs) / periodNs + 1) * periodNs - kTriggerLeadNs;
+        if (set - now <= 100'000'000) return set;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));  // a slow rate, in slices
+    }
+    return std::nullopt;
+}
+
 void SimGigeCamera::runTriggerLine() {
     ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(camera_);
     const auto periodNs = static_cast<int64_t>(std::llround(1e9 / description_.rateHz));
-    while (!stopTriggers_) {
-        // The next edge on the rig clock's grid of the period (CLOCK_REALTIME is rig time).
-        // The fake's loop wakes on that same grid to look for a software trigger, so the
-        // trigger is set a little before the edge: set at the edge itself, it races the loop
-        // and loses whole periods.
-        const int64_t now = core::rigNow().nanoseconds();
-        const int64_t edge = ((now + kTriggerLeadNs) / periodNs + 1) * periodNs;
-        const int64_t set = edge - kTriggerLeadNs;
-        const timespec at{static_cast<time_t>(set / 1'000'000'000), static_cast<long>(set % 1'000'000'000)};
-        // In slices, so that stop() is not kept waiting by a slow rate.
-        if (set - now > 100'000'000) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-            continue;
-        }
+    // A fixed seed: the same camera misses the same edges of a run.
+    std::mt19937_64 random(0x5ca013);
+    std::uniform_real_distribution<double> u(0, 1);
+    while (const auto set = nextTriggerAt(periodNs)) {
+        const timespec at{static_cast<time_t>(*set / 1'000'000'000), static_cast<long>(*set % 1'000'000'000)};
         clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &at, nullptr);
+        if (stopTriggers_) break;
         guint32 mode = 0, source = 0;
         arv_fake_camera_read_register(fake, kTriggerModeRegister, &mode);
         arv_fake_camera_read_register(fake, kTriggerSourceRegister, &source);
@@ -131,6 +175,10 @@ void SimGigeCamera::runTriggerLine() {
         // and that is acquiring sees the line: an edge before the acquisition starts is lost,
         // as on a real camera, not kept for later.
         if (mode == 1 && source == kFakeSoftwareSource && arv_fake_camera_get_acquisition_status(fake) == 1) {
+            if (u(random) < description_.aravis.simulator.missedTriggers) {
+                ++missed_;  // the edge came and the camera did not expose: no frame, no frame id
+                continue;
+            }
             arv_fake_camera_write_register(fake, kTriggerSoftwareRegister, 1);
             ++edges_;
         }
@@ -162,7 +210,13 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
         std::memset(data, 128, size);
         return;
     }
+    // The fake stamps the frame with its exposure in rig time; a camera with a clock of its own
+    // sends that clock's time instead (the GVSP leader is built from the buffer after this).
     const auto stamp = core::Stamp::fromNanoseconds(static_cast<int64_t>(arv_buffer_get_timestamp(buffer)));
+    const auto& clock = d.aravis.simulator.clock;
+    if (!clock.ideal()) {
+        arv_buffer_set_timestamp(buffer, static_cast<guint64>(clock.deviceNs((stamp - camera->powerOn_).count())));
+    }
     const auto image = camera->renderer_.render(stamp);
     std::memcpy(data, image->data.data(), std::min(size, image->data.size()));
     ++camera->frames_;
@@ -170,7 +224,8 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
 
 std::map<std::string, uint64_t> SimGigeCamera::counters() const {
     return {{"frames", frames_.load()}, {"unrenderable", unrenderable_.load()},
-            {"trigger_edges", edges_.load()}};
+            {"trigger_edges", edges_.load()}, {"missed_triggers", missed_.load()},
+            {"clock_power_on_ns", static_cast<uint64_t>(powerOn_.nanoseconds())}};
 }
 
 }  // namespace livgm::drivers::sim

@@ -17,9 +17,14 @@
 #include <arv.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
 #include <memory>
 #include <thread>
 
+#include "livgm/core/clock_model.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/drivers/device.hpp"
 #include "sim_camera.hpp"
@@ -41,9 +46,22 @@ class SimGigeCamera final : public Device {
 
     // Rising edges of the simulated trigger line so far.
     uint64_t triggerEdges() const { return edges_.load(); }
+    // Line0 from the rig's trigger line (the sync service's fake chip) in place of the camera's
+    // own timer on the rig clock's grid; false, and the timer, where there is none. Before
+    // start().
+    bool connectTriggerInput(core::ClockProvider& lines);
 
   private:
     void runTriggerLine();
+    // When to set the fake's software trigger next; empty when stopping.
+    std::optional<int64_t> nextTriggerAt(int64_t periodNs);
+    // What the rig's trigger line asks of the camera: the times to set the fake's trigger. The
+    // line's thread holds it only weakly, so a camera gone first is no harm to it.
+    struct LineInput {
+        std::mutex mutex;
+        std::condition_variable rose;
+        std::deque<int64_t> pending;
+    };
     static void fill(ArvBuffer* buffer, void* self, guint32 exposureUs, guint32 gain,
                      ArvPixelFormat format);
 
@@ -58,6 +76,10 @@ class SimGigeCamera final : public Device {
     std::thread triggerLine_;
     std::atomic<bool> stopTriggers_{false};
     std::atomic<uint64_t> edges_{0};
+    std::atomic<uint64_t> missed_{0};  // edges let pass without exposing (simulator.missed_triggers)
+    // With simulator.clock: when its own clock started (rig time); frames carry that clock's time.
+    const core::Stamp powerOn_ = core::rigNow() - std::chrono::seconds(4321);
+    std::shared_ptr<LineInput> line_;  // set when driven by the rig's trigger line
 };
 
 }  // namespace livgm::drivers::sim

@@ -31,6 +31,7 @@ SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d, const core:
     spec.discoveryPort = d.livox.discoveryPort;
     spec.initSeconds = d.livox.simulator.initSeconds;
     spec.timeSync = d.livox.simulator.timeSync;
+    spec.clock = d.livox.simulator.clock;
     spec.extrinsic = d.extrinsic;
     spec.rangeNoiseM = d.rangeNoiseM;
     // On a rig whose sync service drives a PPS line, that line is what the Avia's input sees.
@@ -152,7 +153,10 @@ core::Result<std::vector<std::unique_ptr<Device>>> createDevices(
             if (d.aravis.simulator.enabled) {
                 // The simulated camera comes first, so it answers when its driver opens it.
                 if (auto s = needWorld(d.name); !s.isOk()) return s;
-                devices.push_back(std::make_unique<sim::SimGigeCamera>(d, world));
+                auto camera = std::make_unique<sim::SimGigeCamera>(d, world);
+                // On line0 its trigger input is the rig's trigger line, where this process has it.
+                if (clocks && d.aravis.trigger == "line0") camera->connectTriggerInput(*clocks);
+                devices.push_back(std::move(camera));
             }
             if (auto s = needClocks(d.name); !s.isOk()) return s;
             devices.push_back(std::make_unique<camera::AravisCamera>(d, clocks->clockFor("camera/" + d.name),

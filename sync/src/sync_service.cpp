@@ -32,7 +32,15 @@ core::Result<std::unique_ptr<SyncService>> SyncService::create(const core::SyncD
         service->activeChip_ = service->chip_.get();
     }
     if (description.cameraTrigger.enabled) {
-        service->matcher_ = std::make_shared<TriggerMatcher>("camera_trigger", 1'000'000'000 / description.cameraTrigger.rateHz);
+        const int64_t period = 1'000'000'000 / description.cameraTrigger.rateHz;
+        service->matcher_ = std::make_shared<TriggerMatcher>("camera_trigger", period);
+        const auto& f = description.fakeFaults;
+        if (f.lostEdges > 0 || f.duplicatedEdges > 0 || f.spuriousEdges > 0) {
+            service->faults_ = std::make_unique<EdgeFaults>(f, period);
+            spdlog::warn("sync: injecting faults into the camera trigger's edges: {:.1f} % lost, {:.1f} % "
+                         "duplicated, {:.1f} % spurious (fake_faults in the rig file)",
+                         100 * f.lostEdges, 100 * f.duplicatedEdges, 100 * f.spuriousEdges);
+        }
     }
     if (description.ptp.enabled) {
         PtpMonitorSpec spec{description.ptp.uds, description.ptp.pmc, description.ptp.offsetLimitNs};
@@ -42,7 +50,14 @@ core::Result<std::unique_ptr<SyncService>> SyncService::create(const core::SyncD
     return service;
 }
 
-SyncService::~SyncService() { stop(); }
+SyncService::~SyncService() {
+    stop();
+    if (faults_) {
+        const auto c = faults_->counts();
+        spdlog::info("sync: faults injected into the camera trigger's edges: {} lost, {} duplicated, {} spurious",
+                     c.lost, c.duplicated, c.spurious);
+    }
+}
 
 core::Status SyncService::start(core::Bus& bus) {
     bus_ = &bus;
@@ -87,7 +102,25 @@ void SyncService::stop() {
     if (capture_) capture_->stop();
 }
 
+bool SyncService::connectCameraTriggerInput(std::function<void(core::Stamp)> onRise) {
+    if (!fake_ || !description_.cameraTrigger.enabled) return false;
+    const unsigned line = description_.cameraTrigger.line;
+    fake_->onToggle([line, onRise = std::move(onRise)](unsigned offset, const Toggle& t) {
+        if (offset == line && t.high) onRise(core::Stamp::fromNanoseconds(t.realtimeNs));
+    });
+    return true;
+}
+
 void SyncService::publishEdge(const core::TriggerEvent& event) {
+    // Only the generator's thread sends the camera trigger's edges, so faults_ needs no lock.
+    if (faults_ && event.generated && event.line == "camera_trigger" && event.edge == 1) {
+        for (const auto& e : faults_->apply(event)) publishOne(e);
+        return;
+    }
+    publishOne(event);
+}
+
+void SyncService::publishOne(const core::TriggerEvent& event) {
     if (matcher_) matcher_->addEdge(event);
     bus_->publish({"/sync/trigger", std::make_shared<const core::TriggerEvent>(event)});
 }

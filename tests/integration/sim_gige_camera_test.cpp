@@ -3,9 +3,11 @@
 // byte for byte, and the stream keeps the rig rate.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <thread>
 
 #include "livgm/sync/min_delay_clock.hpp"
+#include "livgm/sync/sync_service.hpp"
 #include "../../drivers/camera/aravis_camera.hpp"
 #include "../../drivers/sim/sim_gige_camera.hpp"
 #include "livgm/sim/world.hpp"
@@ -32,12 +34,21 @@ core::CameraDescription simulatedCamera() {
     return d;
 }
 
+std::shared_ptr<const sim::World> emptyWorld() {
+    return sim::World::fromDescription(core::WorldDescription{}, core::rigNow()).value();
+}
+
+core::CameraDescription line0Camera() {
+    auto d = simulatedCamera();
+    d.aravis.trigger = "line0";
+    return d;
+}
+
 TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
-    auto world = sim::World::fromDescription(core::WorldDescription{}, core::rigNow());
-    ASSERT_TRUE(world.isOk()) << world.status().message();
+    const auto world = emptyWorld();
     const auto d = simulatedCamera();
     core::Bus bus;
-    sim::SimGigeCamera simulator(d, world.value());
+    sim::SimGigeCamera simulator(d, world);
     ASSERT_TRUE(simulator.configure(bus).isOk());
     camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
     ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
@@ -52,7 +63,7 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
     ASSERT_GE(images.size(), 17u);  // 20 at 10 Hz
     EXPECT_LE(images.size(), 21u);
     // The same renderer at the same stamp: the frame crossed GVCP/GVSP unchanged.
-    sim::SimCamera reference(d, world.value());
+    sim::SimCamera reference(d, world);
     for (size_t i = 0; i < images.size(); i += 5) {
         const auto expected = reference.render(images[i]->header.stamp);
         EXPECT_EQ(images[i]->encoding, "bayer_rggb8");
@@ -61,18 +72,17 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
     EXPECT_EQ(simulator.counters().at("unrenderable"), 0u);
 }
 
-// Line0, the rig's hardware trigger: the simulated trigger line's edges fall on the rig clock's
-// 100 ms grid, and each exposes one frame, stamped just after its edge (1-300 us seen on an idle
+// Line0 with no rig trigger line to follow (`livgm sim camera` as its own process): the camera's
+// own timer makes edges on the rig clock's 100 ms grid, and each exposes one frame, stamped just
+// after its edge (1-300 us seen on an idle
 // machine; the simulated line and the fake's fill are threads, and with both cores busy
 // training beside it they ran 2.5-3.9 ms late, so the bound is 20 ms: well inside the edge's
 // 100 ms slot, which is what matching a frame to its edge needs).
-TEST(SimGigeCamera, OnLine0EachEdgeOfTheTriggerLineExposesOneFrameOnTheRigClocksGrid) {
-    auto world = sim::World::fromDescription(core::WorldDescription{}, core::rigNow());
-    ASSERT_TRUE(world.isOk()) << world.status().message();
-    auto d = simulatedCamera();
-    d.aravis.trigger = "line0";
+TEST(SimGigeCamera, OnLine0WithNoRigLineItsOwnTimerExposesOneFrameAnEdgeOnTheRigClocksGrid) {
+    const auto world = emptyWorld();
+    const auto d = line0Camera();
     core::Bus bus;
-    sim::SimGigeCamera simulator(d, world.value());
+    sim::SimGigeCamera simulator(d, world);
     ASSERT_TRUE(simulator.configure(bus).isOk());
     ASSERT_TRUE(simulator.start().isOk());
     camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
@@ -107,6 +117,68 @@ TEST(SimGigeCamera, OnLine0EachEdgeOfTheTriggerLineExposesOneFrameOnTheRigClocks
     for (size_t i = 1; i < phasesUs.size(); ++i) {
         EXPECT_LT(phasesUs[i], 20'000) << "frame " << i << " stamped " << phasesUs[i] << " us after its edge";
     }
+}
+
+// On the simulated rig, Line0 is the sync service's trigger line on its fake chip: the camera
+// exposes only when that line rises, one period after the edge (Aravis 0.8's fake serves a
+// software trigger at its next look, see sim_gige_camera.cpp), at the next edge's time, and it
+// stops when the line stops.
+TEST(SimGigeCamera, OnLine0TheRigsTriggerLineDrivesItAPeriodLate) {
+    const auto world = emptyWorld();
+    const auto d = line0Camera();
+    core::SyncDescription rig;
+    rig.enabled = true;
+    rig.gpioChip = "fake";
+    rig.cameraTrigger = {true, 17, 10, 1'000'000};
+    rig.realtimePriority = 0;
+    auto service = sync::SyncService::create(rig);
+    ASSERT_TRUE(service.isOk()) << service.status().message();
+    core::Bus bus;
+    sim::SimGigeCamera simulator(d, world);
+    ASSERT_TRUE(simulator.connectTriggerInput(*service.value()));
+    ASSERT_TRUE(simulator.configure(bus).isOk());
+    ASSERT_TRUE(simulator.start().isOk());
+    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
+    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
+    auto queue = bus.subscribe("test", 1000);
+    ASSERT_TRUE(driver.start().isOk());
+    std::this_thread::sleep_for(500ms);  // the acquisition runs, the line is still
+    ASSERT_TRUE(service.value()->start(bus).isOk());
+    std::this_thread::sleep_for(2000ms);
+    service.value()->stop();
+    const int64_t stopped = core::rigNow().nanoseconds();
+    std::this_thread::sleep_for(600ms);
+    ASSERT_TRUE(driver.stop().isOk());
+    ASSERT_TRUE(simulator.stop().isOk());
+
+    constexpr int64_t kPeriod = 100'000'000;
+    std::set<int64_t> edgeSlots;  // the grid slots the line rose in
+    std::vector<int64_t> frames;
+    while (auto m = queue->pop(0ms)) {
+        if (m->topic == "/sync/trigger") {
+            const auto& e = *std::get<std::shared_ptr<const core::TriggerEvent>>(m->payload);
+            if (e.line == "camera_trigger" && e.edge == 1) edgeSlots.insert((e.header.stamp.nanoseconds() + kPeriod / 2) / kPeriod);
+        }
+        if (m->topic == "/camera/image_raw") {
+            frames.push_back(std::get<std::shared_ptr<const core::Image>>(m->payload)->header.stamp.nanoseconds());
+        }
+    }
+    ASSERT_GE(edgeSlots.size(), 18u);
+    // The fake's own first frame of the acquisition comes before the line ever rose.
+    size_t driven = 0;
+    for (size_t i = 1; i < frames.size(); ++i) {
+        const int64_t slot = (frames[i] + kPeriod / 2) / kPeriod;
+        EXPECT_LT(frames[i] - slot * kPeriod, 20'000'000) << "frame " << i << " is off the grid";
+        EXPECT_TRUE(edgeSlots.count(slot - 1)) << "frame " << i << " came without an edge a period before it";
+        EXPECT_LE(frames[i], stopped + kPeriod + 20'000'000) << "frame " << i << " came after the line stopped";
+        ++driven;
+    }
+    // Every edge but the last (its frame would come after the stop) gives its frame, or a buffer
+    // the driver counts as failed or short.
+    const auto counted = driver.counters();
+    const auto lost = counted.at("failed_buffers") + counted.at("underruns");
+    EXPECT_GE(driven + lost + 1, edgeSlots.size()) << driven << " frames for " << edgeSlots.size() << " edges";
+    EXPECT_LE(driven, edgeSlots.size());
 }
 
 }  // namespace

@@ -37,9 +37,9 @@ matched=$(json 'j.sync.frames_matched' <"$work/info.json")
 unmatched=$(json 'j.sync.frames_unmatched' <"$work/info.json")
 echo "sync: $edges trigger edges, $matched frames on their edge, $unmatched with a fallback stamp"
 check "the trigger ran at 10 Hz ($edges edges in ${duration} s)" holds "$edges >= ${duration}0 - 5"
-# (The simulated camera fires the fake's trigger 2 ms ahead of each edge from its own thread, not
-# from the service's line; with both cores busy under ctest -j2 up to 5 % of frames came off their
-# edge and were flagged, not mismatched. A matcher fault, such as the frame-id wrap bug that left
+# (The simulated camera follows the service's line a period late, setting the fake's trigger 2 ms
+# ahead of the next edge from its own thread; with both cores busy under ctest -j2 up to 5 % of
+# frames came off their edge and were flagged, not mismatched. A matcher fault, such as the frame-id wrap bug that left
 # 31 % unmatched, stays far outside 10 %.)
 check "the camera's frames are on their trigger edges, at most 10 % flagged ($matched matched, $unmatched not)" \
     holds "$matched >= (${duration} - 4) * 10 && $unmatched * 10 <= $matched"

@@ -3,28 +3,15 @@
 // 16UC1 depth `valid` is the fraction of pixels with a return and `median` their median in mm,
 // and for 8-bit images `valid` is 1 and `median` the median byte.
 //   node image_stats.mjs FILE TOPIC
-import { forEachRecord } from "./mcap_records.mjs";
-import { requireTool } from "./npm_tools.mjs";
-
-const { parse } = requireTool("@foxglove/rosmsg");
-const { MessageReader } = requireTool("@foxglove/rosmsg2-serialization");
+import { forEachMessage } from "./mcap_records.mjs";
 
 const [file, topic] = process.argv.slice(2);
-const schemas = new Map();
-const readers = new Map();
 const median = (values) => {
   if (values.length === 0) return 0;
   const sorted = Float64Array.from(values).sort();
   return sorted[sorted.length >> 1];
 };
-await forEachRecord(file, (r) => {
-  if (r.type === "Schema") schemas.set(r.id, r);
-  if (r.type === "Channel" && r.topic === topic) {
-    const text = new TextDecoder().decode(schemas.get(r.schemaId).data);
-    readers.set(r.id, new MessageReader(parse(text, { ros2: true })));
-  }
-  if (r.type !== "Message" || !readers.has(r.channelId)) return;
-  const image = readers.get(r.channelId).readMessage(r.data);
+await forEachMessage(file, [topic], (_, image, r) => {
   const data = Buffer.from(image.data);
   const values = [];
   if (image.encoding === "16UC1") {

@@ -23,3 +23,23 @@ export async function forEachRecord(file, onRecord) {
   }
   if (!stream.done()) throw new Error(`${file}: the stream reader did not reach the end`);
 }
+
+// Every message of the given topics, in file order, decoded by the third-party CDR reader
+// (@foxglove/rosmsg2-serialization) with the schema the log itself holds:
+// onMessage(topic, message, record).
+export async function forEachMessage(file, topics, onMessage) {
+  const { parse } = requireTool("@foxglove/rosmsg");
+  const { MessageReader } = requireTool("@foxglove/rosmsg2-serialization");
+  const schemas = new Map();
+  const readers = new Map();
+  await forEachRecord(file, (r) => {
+    if (r.type === "Schema") schemas.set(r.id, r);
+    if (r.type === "Channel" && topics.includes(r.topic)) {
+      const text = new TextDecoder().decode(schemas.get(r.schemaId).data);
+      readers.set(r.id, { topic: r.topic, reader: new MessageReader(parse(text, { ros2: true })) });
+    }
+    if (r.type !== "Message" || !readers.has(r.channelId)) return;
+    const { topic, reader } = readers.get(r.channelId);
+    onMessage(topic, reader.readMessage(r.data), r);
+  });
+}

@@ -28,7 +28,7 @@ livgm_unit_tests(livgm_drivers_tests
     LIBS livgm_drivers livgm_sync livgm_sim livgm_recorder Eigen3::Eigen PkgConfig::LIBUSB livgm_opencv)
 
 livgm_unit_tests(livgm_sync_tests
-    SOURCES sync/edge_generator_test.cpp sync/gpio_test.cpp sync/min_delay_clock_test.cpp
+    SOURCES sync/edge_faults_test.cpp sync/edge_generator_test.cpp sync/gpio_test.cpp sync/min_delay_clock_test.cpp
             sync/ptp_state_test.cpp sync/trigger_matcher_test.cpp
     LIBS livgm_sync util)
 

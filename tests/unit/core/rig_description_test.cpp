@@ -72,6 +72,58 @@ TEST(RigDescription, SyncSettingsAreChecked) {
               std::string::npos);
 }
 
+// The simulated rig's faults for the sync tests: read where they apply, refused where they
+// could not mean anything.
+TEST(RigDescription, SimulatedFaultsAreReadAndRefusedWhereTheyCannotApply) {
+    const std::string sync = "sync:\n  gpio_chip: fake\n  camera_trigger: {line: 17}\n";
+    const std::string faults = "  fake_faults: {lost_edges: 0.03, duplicated_edges: 0.02, spurious_edges: 0.05, seed: 9}\n";
+    const auto rig = parseRigDescription(std::string(kMinimalRig) + sync + faults, "rig.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    EXPECT_EQ(rig->sync.fakeFaults.lostEdges, 0.03);
+    EXPECT_EQ(rig->sync.fakeFaults.duplicatedEdges, 0.02);
+    EXPECT_EQ(rig->sync.fakeFaults.spuriousEdges, 0.05);
+    EXPECT_EQ(rig->sync.fakeFaults.seed, 9u);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  gpio_chip: /dev/gpiochip0\n  camera_trigger: {line: 17}\n" + faults)
+                  .find("fake chip's edges only"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  gpio_chip: fake\n" + faults).find("add `camera_trigger:`"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + sync + "  fake_faults: {lost_edges: 0.9}\n").find("lost_edges"),
+              std::string::npos);
+
+    const std::string lidar = R"(lidars:
+  - name: avia
+    driver: livox
+    broadcast_code: "SIMAVIA00000001"
+)";
+    const auto clocked = parseRigDescription(
+        std::string(kMinimalRig) + lidar + "    simulator: {clock: {drift_ppm: 50, offset_ms: 3}}\n", "rig.yaml");
+    ASSERT_TRUE(clocked.isOk()) << clocked.status().message();
+    EXPECT_EQ(clocked->lidars[0].livox.simulator.clock.driftPpm, 50);
+    EXPECT_EQ(clocked->lidars[0].livox.simulator.clock.offsetNs, 3'000'000);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + lidar + "    simulator: {time_sync: ptp, clock: {drift_ppm: 50}}\n")
+                  .find("its own clock shows only with time_sync: none"),
+              std::string::npos);
+
+    const std::string camera = R"(cameras:
+  - name: cam
+    driver: aravis
+    width: 640
+    height: 512
+    intrinsics: [400, 400, 320, 256]
+)";
+    const auto own = parseRigDescription(
+        std::string(kMinimalRig) + camera + "    aravis: {simulator: {missed_triggers: 0.01, clock: {drift_ppm: -50}}}\n",
+        "rig.yaml");
+    ASSERT_TRUE(own.isOk()) << own.status().message();
+    EXPECT_EQ(own->cameras[0].aravis.simulator.missedTriggers, 0.01);
+    EXPECT_EQ(own->cameras[0].aravis.deviceClock, "free");  // its clock is its own
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + camera +
+                      "    aravis: {device_clock: rig, simulator: {clock: {drift_ppm: -50}}}\n")
+                  .find("device_clock: free"),
+              std::string::npos);
+}
+
 TEST(RigDescription, ACameraOnTheTriggerRunsAtTheTriggersRate) {
     auto yaml = std::string(kMinimalRig) + R"(cameras:
   - name: cam

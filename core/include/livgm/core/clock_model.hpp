@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,14 @@ class ClockProvider {
     // The matcher of a camera exposed by the rig's hardware trigger; null when the rig
     // generates no trigger (the camera then keeps its clock model's stamps).
     virtual std::shared_ptr<ExposureMatcher> exposureMatcher() { return nullptr; }
+    // The rig's camera trigger line as a simulated camera's trigger input: `onRise` is called at
+    // each rising edge the line makes (the line itself, whatever becomes of the edge's record),
+    // on the thread that drives the line. False where this process has no line to offer (a
+    // real GPIO chip is wired to the real camera).
+    virtual bool connectCameraTriggerInput(std::function<void(Stamp rise)> onRise) {
+        (void)onRise;
+        return false;
+    }
 };
 
 }  // namespace livgm::core

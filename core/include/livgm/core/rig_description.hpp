@@ -23,6 +23,19 @@ struct Extrinsic {
                          // the real one, as the trainer does, must refuse)
 };
 
+// A simulated device's free-running clock against rig time, for the sync tests (`clock:
+// {drift_ppm, offset_ms}` in a simulator block): device = (rig − power-on) × (1 + drift) +
+// offset. The device reports its power-on (rig time) among its counters, as the truth to
+// hold the sync service's estimate against.
+struct SimulatedClock {
+    double driftPpm = 0;
+    int64_t offsetNs = 0;
+    bool ideal() const { return driftPpm == 0 && offsetNs == 0; }
+    int64_t deviceNs(int64_t sincePowerOnNs) const {
+        return static_cast<int64_t>(static_cast<double>(sincePowerOnNs) * (1 + driftPpm * 1e-6)) + offsetNs;
+    }
+};
+
 // A simulated Avia that the recorder starts in-process, so the livox driver talks to it over
 // real UDP on loopback exactly as it would to the device.
 struct SimulatedAvia {
@@ -30,6 +43,7 @@ struct SimulatedAvia {
     std::string ip = "127.0.0.2";   // the device address it binds (<ip>:65000)
     double initSeconds = 2;         // how long it reports "initialising" before "normal"
     std::string timeSync = "none";  // the timestamps it sends: none | ptp | gps | pps
+    SimulatedClock clock;           // of its timestamps with time_sync none
 };
 
 // Settings of the livox driver (Livox SDK 1 over UDP).
@@ -124,6 +138,10 @@ struct AravisSettings {
         bool enabled = false;
         std::string ip = "127.0.0.3";
         std::string serial = "SIMCA013";
+        // The fraction of trigger edges the camera lets pass without exposing (a camera that
+        // drops frames), drawn with a fixed seed: for the sync tests.
+        double missedTriggers = 0;
+        SimulatedClock clock;  // of its frame timestamps (then device_clock: free)
     } simulator;
 };
 

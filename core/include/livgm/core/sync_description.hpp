@@ -45,6 +45,15 @@ struct SyncDescription {
         std::string pmc = "pmc";
         int64_t offsetLimitNs = 100'000;
     } ptp;
+    // With the fake chip only: faults put into the camera trigger's edge records before the
+    // matcher and /sync/trigger see them (`fake_faults:`), to show on the simulated rig that
+    // every frame still gets its own edge. Fractions of the edges.
+    struct FakeFaults {
+        double lostEdges = 0;        // the record never arrives (its sequence is skipped)
+        double duplicatedEdges = 0;  // a second record 30 us later (a bouncing line)
+        double spuriousEdges = 0;    // an extra record between two edges (noise on the line)
+        uint64_t seed = 1;
+    } fakeFaults;
     int realtimePriority = 80;  // SCHED_FIFO priority of the edge generator; 0: normal priority
     int64_t spinNs = 500'000;   // `spin_us`: the generator polls the clock this long before an edge
 };

@@ -28,6 +28,7 @@ struct SimulatedAviaSpec {
     // time_sync pps: count from the sync service's PPS edges (/sync/trigger) instead of
     // assuming one on every whole second.
     bool ppsFromSync = false;
+    core::SimulatedClock clock;  // of its timestamps with time_sync none
 };
 
 class SimulatedAvia : public Device {

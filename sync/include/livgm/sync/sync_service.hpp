@@ -15,6 +15,7 @@
 #include "livgm/core/sync_description.hpp"
 #include "livgm/sync/clock_board.hpp"
 #include "livgm/sync/edge_capture.hpp"
+#include "livgm/sync/edge_faults.hpp"
 #include "livgm/sync/edge_generator.hpp"
 #include "livgm/sync/fake_gpio_chip.hpp"
 #include "livgm/sync/ptp_monitor.hpp"
@@ -34,6 +35,8 @@ class SyncService : public core::ClockProvider {
 
     std::shared_ptr<core::ClockModel> clockFor(const std::string& name) override { return clocks_.clockFor(name); }
     std::shared_ptr<core::ExposureMatcher> exposureMatcher() override { return matcher_; }
+    // With the fake chip: its camera trigger output, as the simulated camera's input.
+    bool connectCameraTriggerInput(std::function<void(core::Stamp)> onRise) override;
 
     core::SyncStatus status() const;
     // The fake chip of a rig with `gpio_chip: fake` (the simulated rig, the tests); null otherwise.
@@ -42,6 +45,7 @@ class SyncService : public core::ClockProvider {
   private:
     explicit SyncService(core::SyncDescription description) : description_(std::move(description)) {}
     void publishEdge(const core::TriggerEvent& event);
+    void publishOne(const core::TriggerEvent& event);
     void runStatus();
 
     const core::SyncDescription description_;
@@ -50,6 +54,7 @@ class SyncService : public core::ClockProvider {
     GpioChip* activeChip_ = nullptr;
     ClockBoard clocks_;
     std::shared_ptr<TriggerMatcher> matcher_;
+    std::unique_ptr<EdgeFaults> faults_;  // the camera trigger's, with `fake_faults`
     std::unique_ptr<EdgeGenerator> generator_;
     std::unique_ptr<EdgeCapture> capture_;
     std::unique_ptr<PtpMonitor> ptp_;
