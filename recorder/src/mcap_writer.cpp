@@ -146,7 +146,8 @@ Status McapWriter::open(std::unique_ptr<OutputFile> file, const McapWriterOption
 Status McapWriter::keepRoomForSummary() {
     constexpr uint64_t kStep = 64 * 1024;
     const uint64_t wanted = (2 * summaryBytesAtMost() + kStep - 1) / kStep * kStep;
-    if (wanted <= reservedBytes_) return Status::ok();
+    // While closing, the room is about to be used: growing it could only fail a written chunk.
+    if (wanted <= reservedBytes_ || closing_) return Status::ok();
     if (auto s = file_->reserve(wanted); !s.isOk()) return s;
     reservedBytes_ = wanted;
     return Status::ok();
@@ -337,6 +338,7 @@ Status McapWriter::close() {
     // Every chunk is written that can be. One that cannot (disk full) is given up, so that
     // what is already on disk still gets its summary: the file stays valid and indexed.
     Status lastChunk = Status::ok();
+    closing_ = true;
     if (open_->messages > 0) pipeline_->submit(std::move(open_));
     open_ = std::make_unique<ChunkJob>();
     while (auto job = pipeline_->takeOldest(true)) {

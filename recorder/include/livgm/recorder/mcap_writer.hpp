@@ -118,6 +118,7 @@ class McapWriter {
     // Schema, channel, chunk index and metadata index records as the summary will repeat them.
     uint64_t summaryRecordBytes_ = 0;
     uint64_t reservedBytes_ = 0;  // set aside on the disk for the summary (OutputFile::reserve)
+    bool closing_ = false;
 };
 
 }  // namespace livgm::recorder
