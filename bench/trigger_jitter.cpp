@@ -3,7 +3,7 @@
 // its schedule, from the same EdgeGenerator that drives the rig's GPIO line. The line here is
 // one that does nothing (this machine has no GPIO), so the figure is the host's scheduling and
 // clock, not a GPIO controller's latency; on the rig add the chip's ioctl (a few microseconds).
-//   trigger_jitter [--seconds 600] [--rate 30] [--priority 80|0] [--spin-us 500] [--label NAME]
+//   trigger_jitter [--seconds 600] [--rate 30] [--priority 80|0] [--spin-us 500] [--cpu N] [--label NAME]
 // Prints one line: label, edges, missed, p50, p99 and max lateness in microseconds.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
     app.add_option("--rate", rate);
     app.add_option("--priority", priority, "SCHED_FIFO priority (0: normal priority)");
     app.add_option("--spin-us", spinUs, "poll the clock this long before each edge");
+    int cpu = -1;
+    app.add_option("--cpu", cpu, "keep the generator to this CPU and the rest of this process off it (sync.cpu)");
     app.add_option("--label", label);
     CLI11_PARSE(app, argc, argv);
 
@@ -65,6 +67,13 @@ int main(int argc, char** argv) {
     spec.cameraTrigger = sync::PulseTrainSpec{"camera_trigger", 0, rate, 1'000'000};
     spec.realtimePriority = priority;
     spec.spinNs = int64_t{spinUs} * 1000;
+    spec.cpu = cpu;
+    if (cpu >= 0) {
+        if (auto s = sync::keepOffCpu(cpu); !s.isOk()) {
+            std::fprintf(stderr, "trigger_jitter: %s\n", s.message().c_str());
+            return 2;
+        }
+    }
     sync::EdgeGenerator generator(spec, chip, [&](const core::TriggerEvent& e) {
         if (e.edge != 1) return;
         std::lock_guard lock(mutex);
@@ -78,8 +87,8 @@ int main(int argc, char** argv) {
     generator.stop();
     const auto c = generator.counters();
     std::lock_guard lock(mutex);
-    std::printf("%-28s fifo=%d edges=%zu missed=%llu p50=%.1f us p99=%.1f us max=%.1f us\n", label.c_str(),
-                c.realtimePriority ? 1 : 0, lateness.size(), static_cast<unsigned long long>(c.missedEdges),
+    std::printf("%-28s fifo=%d cpu=%d edges=%zu missed=%llu p50=%.1f us p99=%.1f us max=%.1f us\n", label.c_str(),
+                c.realtimePriority ? 1 : 0, c.cpu, lateness.size(), static_cast<unsigned long long>(c.missedEdges),
                 percentile(lateness, 0.5), percentile(lateness, 0.99), percentile(lateness, 1.0));
     return 0;
 }

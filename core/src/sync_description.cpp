@@ -73,6 +73,7 @@ SyncDescription readSyncDescription(ConfigMap& map) {
         s.fakeFaults.seed = static_cast<uint64_t>(f->optionalInteger("seed", 0, INT32_MAX, 1));
         f->finish();
     }
+    s.cpu = static_cast<int>(map.optionalInteger("cpu", 0, 1023, -1));
     s.realtimePriority = static_cast<int>(map.optionalInteger("realtime_priority", 0, 99, s.realtimePriority));
     s.spinNs = map.optionalInteger("spin_us", 0, 5000, 500) * 1000;
     const bool needsChip = s.cameraTrigger.enabled || s.pps.enabled || !s.captures.empty();

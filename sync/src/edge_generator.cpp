@@ -3,6 +3,7 @@
 #include "livgm/core/stamp.hpp"
 
 #include <pthread.h>
+#include <sched.h>
 #include <sys/prctl.h>
 
 #include <cerrno>
@@ -70,9 +71,46 @@ GeneratorCounters EdgeGenerator::counters() const {
     return counters_;
 }
 
+core::Status keepOffCpu(int cpu) {
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) {
+        return core::Status(core::StatusCode::IoError, std::string("sched_getaffinity: ") + std::strerror(errno));
+    }
+    if (cpu < 0 || cpu >= CPU_SETSIZE || !CPU_ISSET(cpu, &allowed)) {
+        return core::Status(core::StatusCode::InvalidInput,
+                            "sync.cpu: CPU " + std::to_string(cpu) + " is not one this process may run on (" +
+                                std::to_string(CPU_COUNT(&allowed)) + " allowed; see nproc or the unit's CPUAffinity)");
+    }
+    CPU_CLR(cpu, &allowed);
+    if (CPU_COUNT(&allowed) == 0) {
+        return core::Status(core::StatusCode::InvalidInput,
+                            "sync.cpu: CPU " + std::to_string(cpu) + " is the only one this process may run on, "
+                            "so the rest of it cannot be kept off it: leave sync.cpu out");
+    }
+    if (sched_setaffinity(0, sizeof allowed, &allowed) != 0) {
+        return core::Status(core::StatusCode::IoError, std::string("sched_setaffinity: ") + std::strerror(errno));
+    }
+    return core::Status::ok();
+}
+
 void EdgeGenerator::raisePriority() {
     // The default 50 us timer slack of a normal thread would be the whole jitter budget.
     prctl(PR_SET_TIMERSLACK, 1UL);
+    if (spec_.cpu >= 0) {
+        cpu_set_t own;
+        CPU_ZERO(&own);
+        CPU_SET(spec_.cpu, &own);
+        const int rc = pthread_setaffinity_np(pthread_self(), sizeof own, &own);
+        std::lock_guard lock(mutex_);
+        counters_.cpu = rc == 0 ? spec_.cpu : -1;
+        if (rc == 0) {
+            spdlog::info("sync: edge generator runs on CPU {}", spec_.cpu);
+        } else {
+            spdlog::warn("sync: cannot keep the edge generator to CPU {} ({}): it runs where the kernel puts it",
+                         spec_.cpu, std::strerror(rc));
+        }
+    }
     if (spec_.realtimePriority <= 0) {
         spdlog::info("sync: edge generator at normal priority (realtime_priority: 0)");
         return;

@@ -17,6 +17,10 @@ PulseTrainSpec trainOf(const std::string& line, const core::SyncDescription::Out
 }  // namespace
 
 core::Result<std::unique_ptr<SyncService>> SyncService::create(const core::SyncDescription& description) {
+    if (description.cpu >= 0 && (description.cameraTrigger.enabled || description.pps.enabled)) {
+        // From here on, what this thread starts (the devices, the recorder) stays off it.
+        if (auto s = keepOffCpu(description.cpu); !s.isOk()) return s;
+    }
     std::unique_ptr<SyncService> service(new SyncService(description));
     const bool needsChip = description.cameraTrigger.enabled || description.pps.enabled || !description.captures.empty();
     if (description.gpioChip == "fake") {
@@ -69,6 +73,7 @@ core::Status SyncService::start(core::Bus& bus) {
         if (description_.gprmc.enabled) spec.gprmc = SerialSettings{description_.gprmc.port, description_.gprmc.baud};
         spec.gprmcDelayNs = description_.gprmc.delayNs;
         spec.realtimePriority = description_.realtimePriority;
+        spec.cpu = description_.cpu;
         spec.spinNs = description_.spinNs;
         generator_ = std::make_unique<EdgeGenerator>(spec, *activeChip_, publish);
         std::vector<CaptureSpec> captures;

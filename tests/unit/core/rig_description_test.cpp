@@ -66,6 +66,10 @@ TEST(RigDescription, SyncSettingsAreChecked) {
               std::string::npos);
     EXPECT_NE(errorOf(base + "  capture: [{name: x, line: 4, edges: sideways}]\n").find("rising"), std::string::npos);
     EXPECT_NE(errorOf(base + "  pps: {line: 2, widht_ms: 100}\n").find("widht_ms"), std::string::npos);
+    EXPECT_NE(errorOf(base + "  pps: {line: 2}\n  cpu: 5000\n").find("cpu"), std::string::npos);
+    const auto pinned = parseRigDescription(base + "  pps: {line: 2}\n  cpu: 1\n", "rig.yaml");
+    ASSERT_TRUE(pinned.isOk()) << pinned.status().message();
+    EXPECT_EQ(pinned->sync.cpu, 1);
     EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  pps: {line: 2}\n").find("gpio_chip"), std::string::npos);
     EXPECT_NE(errorOf(std::string(kMinimalRig) + "sync:\n  gpio_chip: /dev/gpiochip0\n  capture: [{name: x, line: 4, fake_source: 1}]\n")
                   .find("fake_source needs gpio_chip: fake"),

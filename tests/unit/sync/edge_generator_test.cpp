@@ -8,6 +8,9 @@
 #include <pty.h>
 #include <unistd.h>
 
+#include <sched.h>
+
+#include <atomic>
 #include <mutex>
 #include <thread>
 
@@ -116,6 +119,39 @@ TEST(EdgeGenerator, AnOutputLineItCannotHaveIsAnErrorNamingTheLine) {
     ASSERT_FALSE(s.isOk());
     EXPECT_NE(s.message().find("camera_trigger"), std::string::npos);
     EXPECT_NE(s.message().find("busy"), std::string::npos);
+}
+
+// sync.cpu: the generator keeps to its CPU, and what the process starts afterwards keeps off it.
+TEST(EdgeGenerator, KeepsToItsOwnCpuAndTheRestKeepsOffIt) {
+    if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one CPU: nothing to keep off";
+    // On a thread of its own, so the test process keeps its CPUs.
+    std::thread([] {
+        ASSERT_TRUE(keepOffCpu(0).isOk());
+        cpu_set_t mine;
+        ASSERT_EQ(sched_getaffinity(0, sizeof mine, &mine), 0);
+        EXPECT_FALSE(CPU_ISSET(0, &mine));
+        auto chip = std::make_shared<FakeGpioChip>("gpiochip0", 8);
+        GeneratorSpec spec;
+        spec.cameraTrigger = PulseTrainSpec{"camera_trigger", 3, 30, 1'000'000};
+        spec.realtimePriority = 0;
+        spec.cpu = 0;
+        std::atomic<int> edges{0};
+        std::atomic<int> elsewhere{0};
+        EdgeGenerator generator(spec, *chip, [&](const core::TriggerEvent& e) {
+            if (e.edge != 1) return;
+            ++edges;
+            if (sched_getcpu() != 0) ++elsewhere;  // published from the generator's thread
+        });
+        ASSERT_TRUE(generator.start().isOk());
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        generator.stop();
+        EXPECT_EQ(generator.counters().cpu, 0);
+        EXPECT_GE(edges.load(), 5);
+        EXPECT_EQ(elsewhere.load(), 0);
+    }).join();
+    const auto s = keepOffCpu(4096);
+    ASSERT_FALSE(s.isOk());
+    EXPECT_NE(s.message().find("not one this process may run on"), std::string::npos) << s.message();
 }
 
 TEST(EdgeCapture, ACapturedEdgeLandsAtTheRigTimeItHappenedAt) {

@@ -55,6 +55,10 @@ struct SyncDescription {
         uint64_t seed = 1;
     } fakeFaults;
     int realtimePriority = 80;  // SCHED_FIFO priority of the edge generator; 0: normal priority
+    // `cpu`: a CPU for the edge generator alone: it keeps to it, and the threads the process
+    // starts after the service is created keep off it (-1: anywhere). A disk flush or a
+    // compression burst on the same core is what makes an edge late by hundreds of µs.
+    int cpu = -1;
     int64_t spinNs = 500'000;   // `spin_us`: the generator polls the clock this long before an edge
 };
 

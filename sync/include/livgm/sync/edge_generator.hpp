@@ -26,6 +26,9 @@ struct GeneratorSpec {
     std::optional<SerialSettings> gprmc;
     int64_t gprmcDelayNs = 50'000'000;  // after the PPS edge: the Avia wants it 20-200 ms after
     int realtimePriority = 80;          // SCHED_FIFO priority; 0: do not ask
+    // A CPU the thread keeps to (-1: any). With the rest of the process kept off it
+    // (keepOffCpu), nothing of ours competes with an edge there.
+    int cpu = -1;
     // The thread wakes this much before an edge and polls the clock for the rest: a timer
     // wake-up is late by tens of microseconds, a poll of the clock by well under one.
     int64_t spinNs = 500'000;
@@ -33,6 +36,7 @@ struct GeneratorSpec {
 
 struct GeneratorCounters {
     bool realtimePriority = false;
+    int cpu = -1;  // the CPU the thread was pinned to; -1: none asked, or refused
     uint64_t triggerEdges = 0;  // rising edges
     uint64_t ppsEdges = 0;
     uint64_t nmeaSentences = 0;
@@ -42,6 +46,10 @@ struct GeneratorCounters {
     int64_t maxLatenessNs = 0;
     std::string lastError;
 };
+
+// Keeps the calling thread, and every thread it starts from now on, off `cpu`, so that a thread
+// pinned there has it to itself; an error when the process may run nowhere else.
+core::Status keepOffCpu(int cpu);
 
 class EdgeGenerator {
   public:
