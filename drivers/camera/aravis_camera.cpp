@@ -442,6 +442,7 @@ std::map<std::string, uint64_t> AravisCamera::counters() const {
             {"failed_buffers", core::failedBuffers(status_)},
             {"malformed", status_.malformed},
             {"underruns", status_.underruns},
+            {"missing_frames", status_.missingFrames},  // frame ids that never arrived
             {"reconnects", status_.reconnects}};
 }
 

@@ -6,6 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -23,7 +24,9 @@ constexpr guint32 kTriggerModeRegister = 0x300;
 constexpr guint32 kTriggerSourceRegister = 0x304;
 constexpr guint32 kTriggerSoftwareRegister = 0x30c;
 constexpr guint32 kFakeSoftwareSource = 1;
-constexpr int64_t kTriggerLeadNs = 2'000'000;
+// How long before the fake's look the trigger is set: close to it, as the fake may act on a
+// trigger it finds early (a 10 ms lead gave a frame 71 ms into a slot under load).
+int64_t triggerLeadNs(int64_t periodNs) { return std::min<int64_t>(2'000'000, periodNs / 4); }
 
 // The fake's own GenICam file with TriggerSource's Line0 moved onto the software trigger's
 // value (and Software off it), written to a temporary file; empty when the text is not the
@@ -123,7 +126,7 @@ bool SimGigeCamera::connectTriggerInput(core::ClockProvider& lines) {
         const int64_t grid = (rise.nanoseconds() + periodNs / 2) / periodNs * periodNs;
         {
             std::lock_guard lock(in->mutex);
-            in->pending.push_back(grid + periodNs - kTriggerLeadNs);
+            in->pending.push_back(grid + periodNs - triggerLeadNs(periodNs));
         }
         in->rose.notify_one();
     };
@@ -151,7 +154,8 @@ std::optional<int64_t> SimGigeCamera::nextTriggerAt(int64_t periodNs) {
     // set at the edge itself, it races the fake's loop and loses whole periods.
     while (!stopTriggers_) {
         const int64_t now = core::rigNow().nanoseconds();
-        const int64_t set = ((now + kTriggerLeadNs) / periodNs + 1) * periodNs - kTriggerLeadNs;
+        const int64_t lead = triggerLeadNs(periodNs);
+        const int64_t set = ((now + lead) / periodNs + 1) * periodNs - lead;
         if (set - now <= 100'000'000) return set;
         std::this_thread::sleep_for(std::chrono::milliseconds(50));  // a slow rate, in slices
     }
