@@ -50,7 +50,9 @@ set_tests_properties(sim_rig_chain_and_replay PROPERTIES RESOURCE_LOCK sim_rig_p
 add_test(NAME sim_rig_sync_faults
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_rig_faults.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_rig_faults)
-set_tests_properties(sim_rig_sync_faults PROPERTIES RESOURCE_LOCK sim_rig_ports TIMEOUT 200)
+# Alone: it holds clock estimates to 100 us and 1 ppm, which a disk-heavy test beside it spoils
+# (1.9 ppm off in a fresh-clone ctest -j2; 0.09 ppm beside two busy loops).
+set_tests_properties(sim_rig_sync_faults PROPERTIES RESOURCE_LOCK sim_rig_ports RUN_SERIAL TRUE TIMEOUT 200)
 add_test(NAME demo_short
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/demo)
