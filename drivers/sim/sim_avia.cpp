@@ -464,13 +464,16 @@ void SimAvia::dataLoop() {
         // A packet leaves once its last shot is measured; falling far behind (an overloaded
         // host) skips ahead, which the driver sees and counts as lost packets.
         if (now - *nextPacket > std::chrono::milliseconds(200)) *nextPacket = now;
-        while (*nextPacket + core::Duration(period) <= now) {
-            sendPoints(s, *nextPacket);
-            *nextPacket += core::Duration(period);
-        }
+        // The IMU first: on the device it is its own sensor and its packets do not wait for the
+        // shots a loop iteration has to cast (up to milliseconds of ray casting here), which
+        // would smear the least delay the host's clock model looks for.
         while (*nextImu <= now) {
             sendImu(s, *nextImu);
             *nextImu += core::Duration(kImuPeriodNs);
+        }
+        while (*nextPacket + core::Duration(period) <= now) {
+            sendPoints(s, *nextPacket);
+            *nextPacket += core::Duration(period);
         }
         std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
