@@ -290,8 +290,8 @@ void LivoxLidar::onCommandDatagram(std::span<const uint8_t> datagram, const net:
     }
 }
 
-void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from) {
-    const core::Stamp received = core::rigNow();
+void LivoxLidar::onDataDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from,
+                                core::Stamp received) {
     const bool expecting =
         link_ == Link::Configuring || link_ == Link::WaitingNormal || link_ == Link::Streaming;
     if (!expecting || from.address != device_.address) {
@@ -407,15 +407,16 @@ void LivoxLidar::pumpSockets(int timeoutMs) {
     pollfd fds[2] = {{commandSocket_.fd(), POLLIN, 0}, {dataSocket_.fd(), POLLIN, 0}};
     ::poll(fds, 2, timeoutMs);
     net::Endpoint from;
+    core::Stamp arrival;
     for (auto* socket : {&commandSocket_, &dataSocket_}) {
-        while (auto n = socket->receive(buffer, from)) {
+        while (auto n = socket->receive(buffer, from, &arrival)) {
             if (*n > buffer.size()) {  // larger than any Livox datagram: not one of ours
                 updateStatus([](core::LidarStatus& s) { ++s.malformedDatagrams; });
                 continue;
             }
             const auto datagram = std::span<const uint8_t>(buffer).first(*n);
             socket == &commandSocket_ ? onCommandDatagram(datagram, from)
-                                      : onDataDatagram(datagram, from);
+                                      : onDataDatagram(datagram, from, arrival);
         }
     }
 }

@@ -50,7 +50,8 @@ class LivoxLidar final : public Device {
     void connect(const Broadcast& broadcast, const net::Endpoint& from);
     void bringUp(size_t step);
     void onCommandDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from);
-    void onDataDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from);
+    // `received`: when the kernel had it (the clock-model pair is taken against that).
+    void onDataDatagram(std::span<const uint8_t> datagram, const net::Endpoint& from, core::Stamp received);
     void onHeartbeat(const std::optional<ControlFrame>& ack);
     void startSampling();
     void lose(const std::string& why);

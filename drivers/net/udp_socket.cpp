@@ -86,6 +86,9 @@ Result<UdpSocket> UdpSocket::bind(const Endpoint& local, bool reuse) {
     // A full-rate Avia sends ~3.4 MB/s; a deep receive buffer rides out scheduling hiccups.
     const int buffer = 8 << 20;
     setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof(buffer));
+    // The kernel's receive time (CLOCK_REALTIME, rig time) with each datagram; receive() falls
+    // back to the clock read when a kernel gives none.
+    setsockopt(fd, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof(on));
     const sockaddr_in a = toSockaddr(local);
     if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) != 0) {
         const int e = errno;
@@ -105,12 +108,29 @@ Status UdpSocket::sendTo(const Endpoint& to, std::span<const uint8_t> bytes) con
     return Status::ok();
 }
 
-std::optional<size_t> UdpSocket::receive(std::span<uint8_t> buffer, Endpoint& from) const {
+std::optional<size_t> UdpSocket::receive(std::span<uint8_t> buffer, Endpoint& from, core::Stamp* arrival) const {
     sockaddr_in a{};
-    socklen_t length = sizeof(a);
-    const ssize_t n = ::recvfrom(fd_, buffer.data(), buffer.size(), MSG_TRUNC, reinterpret_cast<sockaddr*>(&a), &length);
+    iovec data{buffer.data(), buffer.size()};
+    alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+    msghdr message{};
+    message.msg_name = &a;
+    message.msg_namelen = sizeof(a);
+    message.msg_iov = &data;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = sizeof(control);
+    const ssize_t n = ::recvmsg(fd_, &message, MSG_TRUNC);
     if (n < 0) return std::nullopt;
     from = {ntohl(a.sin_addr.s_addr), ntohs(a.sin_port)};
+    if (arrival) {
+        *arrival = core::rigNow();
+        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c)) {
+            if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SCM_TIMESTAMPNS) continue;
+            timespec t;
+            std::memcpy(&t, CMSG_DATA(c), sizeof t);
+            *arrival = core::Stamp::fromNanoseconds(int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec);
+        }
+    }
     return static_cast<size_t>(n);  // with MSG_TRUNC: the real size, even if it did not fit
 }
 

@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "livgm/core/stamp.hpp"
 #include "livgm/core/status.hpp"
 
 namespace livgm::drivers::net {
@@ -38,8 +39,10 @@ public:
     static core::Result<UdpSocket> bind(const Endpoint& local, bool reuse = false);
 
     core::Status sendTo(const Endpoint& to, std::span<const uint8_t> bytes) const;
-    // One datagram into `buffer`; empty when none is waiting. `from` gets the sender.
-    std::optional<size_t> receive(std::span<uint8_t> buffer, Endpoint& from) const;
+    // One datagram into `buffer`; empty when none is waiting. `from` gets the sender and
+    // `arrival`, when given, the rig time the kernel received it (SO_TIMESTAMPNS): a datagram
+    // that waited in the socket while the reader was busy keeps the time it came.
+    std::optional<size_t> receive(std::span<uint8_t> buffer, Endpoint& from, core::Stamp* arrival = nullptr) const;
     Endpoint local() const;
     int fd() const { return fd_; }
     bool isOpen() const { return fd_ >= 0; }
