@@ -118,7 +118,7 @@ core::Status SimGigeCamera::stop() {
 // never comes (skipped, the service stopped) leaves a frame out.
 bool SimGigeCamera::connectTriggerInput(core::ClockProvider& lines) {
     auto input = std::make_shared<LineInput>();
-    const auto periodNs = static_cast<int64_t>(std::llround(1e9 / description_.rateHz));
+    const int64_t periodNs = triggerPeriodNs();
     // On the thread that drives the line: only note what the edge asks for.
     const auto onRise = [weak = std::weak_ptr<LineInput>(input), periodNs](core::Stamp rise) {
         const auto in = weak.lock();
@@ -136,8 +136,7 @@ bool SimGigeCamera::connectTriggerInput(core::ClockProvider& lines) {
     return true;
 }
 
-
-std::optional<int64_t> SimGigeCamera::nextTriggerAt(int64_t periodNs) {
+std::optional<int64_t> SimGigeCamera::nextTriggerAt() {
     if (line_) {
         std::unique_lock lock(line_->mutex);
         // In slices, so that stop() is not kept waiting for an edge that does not come.
@@ -154,7 +153,7 @@ std::optional<int64_t> SimGigeCamera::nextTriggerAt(int64_t periodNs) {
     // set at the edge itself, it races the fake's loop and loses whole periods.
     while (!stopTriggers_) {
         const int64_t now = core::rigNow().nanoseconds();
-        const int64_t lead = triggerLeadNs(periodNs);
+        const int64_t periodNs = triggerPeriodNs(), lead = triggerLeadNs(periodNs);
         const int64_t set = ((now + lead) / periodNs + 1) * periodNs - lead;
         if (set - now <= 100'000'000) return set;
         std::this_thread::sleep_for(std::chrono::milliseconds(50));  // a slow rate, in slices
@@ -164,11 +163,10 @@ std::optional<int64_t> SimGigeCamera::nextTriggerAt(int64_t periodNs) {
 
 void SimGigeCamera::runTriggerLine() {
     ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(camera_);
-    const auto periodNs = static_cast<int64_t>(std::llround(1e9 / description_.rateHz));
     // A fixed seed: the same camera misses the same edges of a run.
     std::mt19937_64 random(0x5ca013);
     std::uniform_real_distribution<double> u(0, 1);
-    while (const auto set = nextTriggerAt(periodNs)) {
+    while (const auto set = nextTriggerAt()) {
         const timespec at{static_cast<time_t>(*set / 1'000'000'000), static_cast<long>(*set % 1'000'000'000)};
         clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &at, nullptr);
         if (stopTriggers_) break;

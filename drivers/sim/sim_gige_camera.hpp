@@ -18,10 +18,11 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cmath>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
-#include <memory>
 #include <thread>
 
 #include "livgm/core/clock_model.hpp"
@@ -53,8 +54,9 @@ class SimGigeCamera final : public Device {
 
   private:
     void runTriggerLine();
+    int64_t triggerPeriodNs() const { return std::llround(1e9 / description_.rateHz); }
     // When to set the fake's software trigger next; empty when stopping.
-    std::optional<int64_t> nextTriggerAt(int64_t periodNs);
+    std::optional<int64_t> nextTriggerAt();
     // What the rig's trigger line asks of the camera: the times to set the fake's trigger. The
     // line's thread holds it only weakly, so a camera gone first is no harm to it.
     struct LineInput {

@@ -4,6 +4,7 @@
 // error at its reference (µs) and drift error (ppm).
 //   node clock_truth.mjs FILE CLOCK POWER_ON_NS DRIFT_PPM OFFSET_MS
 import { forEachMessage } from "./mcap_records.mjs";
+import { simulatedClock } from "./sim_clock.mjs";
 
 const [file, name, powerOn, driftPpm, offsetMs] = process.argv.slice(2);
 let last;
@@ -16,12 +17,10 @@ if (!last) {
   process.exit(1);
 }
 // The estimate: rig(d) = d + offset_ns + (d − reference) × drift_ppm × 1e-6.
-const k = Number(driftPpm) * 1e-6;
+const truth = simulatedClock(powerOn, driftPpm, offsetMs);
 const reference = BigInt(last.reference_device_ns);
-const rate = 1_000_000_000n + BigInt(Math.round(Number(driftPpm) * 1000));
-const truthRig = BigInt(powerOn) + ((reference - BigInt(Math.round(Number(offsetMs) * 1e6))) * 1_000_000_000n) / rate;
-const offsetError = Number(reference + BigInt(last.offset_ns) - truthRig) / 1000;
-const truthDrift = (1 / (1 + k) - 1) * 1e6;  // how much faster rig time runs than the device's
+const offsetError = Number(reference + BigInt(last.offset_ns) - truth.rigOf(reference)) / 1000;
+const truthDrift = truth.driftPpm;
 console.log(JSON.stringify({
   clock: name, pairs: Number(last.pairs), outliers: Number(last.outliers), uncertainty_us: last.uncertainty_ns / 1000,
   offset_error_us: offsetError, drift_ppm: last.drift_ppm, truth_drift_ppm: truthDrift,

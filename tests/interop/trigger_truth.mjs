@@ -11,16 +11,12 @@
 // Prints one JSON line; exits 1 if any frame has another frame's edge.
 //   node trigger_truth.mjs FILE PERIOD_MS [POWER_ON_NS DRIFT_PPM OFFSET_MS]
 import { forEachMessage } from "./mcap_records.mjs";
+import { simulatedClock } from "./sim_clock.mjs";
 
 const [file, periodMs, powerOn = "0", driftPpm = "0", offsetMs = "0"] = process.argv.slice(2);
 const period = BigInt(Math.round(Number(periodMs) * 1e6));
 const onGrid = 10_000_000n;  // a frame within 10 ms of a grid time was exposed by its edge
-// device = (rig − power-on) × (1 + drift) + offset, so rig = power-on + (device − offset) / (1 + drift).
-const rate = 1_000_000_000n + BigInt(Math.round(Number(driftPpm) * 1000));  // (1 + drift) × 1e9
-const ownClock = powerOn !== "0";
-const rigOf = (device) => ownClock
-  ? BigInt(powerOn) + ((device - BigInt(Math.round(Number(offsetMs) * 1e6))) * 1_000_000_000n) / rate
-  : device;
+const rigOf = powerOn !== "0" ? simulatedClock(powerOn, driftPpm, offsetMs).rigOf : (device) => device;
 
 const edges = [];
 const frames = [];

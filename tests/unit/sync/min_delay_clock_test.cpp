@@ -25,6 +25,26 @@ struct DriftingDevice {
     }
 };
 
+// `count` pairs `periodNs` apart from a second after the epoch, each late by lateNs(i); gives
+// the last pair's device time.
+template <typename Late>
+int64_t observePairs(MinDelayClock& clock, const DriftingDevice& device, int count, int64_t periodNs, Late lateNs) {
+    int64_t lastDevice = 0;
+    for (int i = 0; i < count; ++i) {
+        const int64_t rig = device.epoch + 1'000'000'000 + int64_t{i} * periodNs;
+        lastDevice = device.deviceAt(rig);
+        clock.observe(lastDevice, core::Stamp::fromNanoseconds(rig + lateNs(i)));
+    }
+    return lastDevice;
+}
+
+// The model's rig time of `deviceNs` minus the truth's.
+double offsetErrorNs(const MinDelayClock& clock, const DriftingDevice& device, int64_t deviceNs) {
+    const auto mapped = clock.toRig(deviceNs);
+    EXPECT_TRUE(mapped.has_value());
+    return mapped ? static_cast<double>(mapped->nanoseconds() - device.rigAt(deviceNs)) : 1e18;
+}
+
 TEST(MinDelayClock, FindsOffsetWithin100usAndDriftWithin1ppm) {
     const DriftingDevice device;
     MinDelayClock clock;
@@ -32,21 +52,14 @@ TEST(MinDelayClock, FindsOffsetWithin100usAndDriftWithin1ppm) {
     // Transport delay: 20 us at least, then exponential with a 400 us mean; 30 pairs a second
     // (a camera's frames) for two minutes.
     std::exponential_distribution<double> delay(1.0 / 400'000);
-    int64_t lastDevice = 0;
-    for (int i = 0; i < 30 * 120; ++i) {
-        const int64_t rig = device.epoch + 1'000'000'000 + int64_t{i} * 33'333'333;
-        lastDevice = device.deviceAt(rig);
-        clock.observe(lastDevice, core::Stamp::fromNanoseconds(rig + 20'000 + static_cast<int64_t>(delay(random))));
-    }
+    const int64_t lastDevice = observePairs(clock, device, 30 * 120, 33'333'333,
+                                            [&](int) { return 20'000 + static_cast<int64_t>(delay(random)); });
     const auto e = clock.estimate();
     ASSERT_TRUE(e.valid);
     EXPECT_NEAR(e.driftPpm, 50, 1.0);
     // The offset at the newest pair, against the truth there (the 20 us floor is part of it:
     // no clock model can see a delay that every pair has).
-    const int64_t truth = device.rigAt(lastDevice) - lastDevice;
-    const auto mapped = clock.toRig(lastDevice);
-    ASSERT_TRUE(mapped.has_value());
-    EXPECT_NEAR(static_cast<double>(mapped->nanoseconds() - lastDevice), static_cast<double>(truth), 100'000);
+    EXPECT_NEAR(offsetErrorNs(clock, device, lastDevice), 0, 100'000);
     EXPECT_GT(e.uncertaintyNs, 0);
     EXPECT_LT(e.uncertaintyNs, 100'000);
     EXPECT_EQ(e.pairs, 3600u);
@@ -61,18 +74,12 @@ TEST(MinDelayClock, SecondsOfRaisedDelayDoNotTiltTheDrift) {
     MinDelayClock clock;
     std::mt19937_64 random(3);
     std::exponential_distribution<double> delay(1.0 / 30'000);
-    int64_t lastDevice = 0;
-    for (int i = 0; i < 200 * 30; ++i) {  // 30 s of a LiDAR's IMU packets
-        const int64_t rig = device.epoch + 1'000'000'000 + int64_t{i} * 5'000'000;
-        const bool busy = i < 200 * 8;    // the first 8 s: every pair 120 us later
-        lastDevice = device.deviceAt(rig);
-        const int64_t late = 20'000 + (busy ? 120'000 : 0) + static_cast<int64_t>(delay(random));
-        clock.observe(lastDevice, core::Stamp::fromNanoseconds(rig + late));
-    }
-    const auto e = clock.estimate();
-    EXPECT_NEAR(e.driftPpm, 50, 0.5);
-    const int64_t truth = device.rigAt(lastDevice) - lastDevice;
-    EXPECT_NEAR(static_cast<double>(clock.toRig(lastDevice)->nanoseconds() - lastDevice), static_cast<double>(truth), 30'000);
+    // 30 s of a LiDAR's IMU packets; the first 8 s every pair 120 us later.
+    const int64_t lastDevice = observePairs(clock, device, 200 * 30, 5'000'000, [&](int i) {
+        return 20'000 + (i < 200 * 8 ? 120'000 : 0) + static_cast<int64_t>(delay(random));
+    });
+    EXPECT_NEAR(clock.estimate().driftPpm, 50, 0.5);
+    EXPECT_NEAR(offsetErrorNs(clock, device, lastDevice), 0, 30'000);
 }
 
 TEST(MinDelayClock, AWindowWhoseEveryPairWasDelayedIsRejected) {
