@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <set>
 #include <vector>
 
@@ -26,6 +27,9 @@ const char* opcodeName(uint8_t op) {
     return op < sizeof(kNames) / sizeof(kNames[0]) ? kNames[op] : "unknown";
 }
 
+// Reads a file through a window of its bytes. Most records outside chunks are a few dozen
+// bytes (schemas, channels, metadata, the summary), and a scan reads each as two pieces, its
+// header and its body: one pread per piece made the system calls the scan's largest cost.
 class FileReader {
   public:
     explicit FileReader(const std::string& path)
@@ -40,19 +44,38 @@ class FileReader {
     }
     bool read(uint64_t offset, uint64_t n, std::vector<uint8_t>& out) const {
         out.resize(n);
-        uint64_t done = 0;
-        while (done < n) {
-            const ssize_t r =
-                ::pread(fd_, out.data() + done, n - done, static_cast<off_t>(offset + done));
-            if (r < 0 && errno == EINTR) continue;
-            if (r <= 0) return false;
-            done += static_cast<uint64_t>(r);
+        if (n > kWindowBytes) return readFully(offset, n, out.data()) == n;
+        if (offset < windowAt_ || offset + n > windowAt_ + windowBytes_) {
+            if (!window_) window_ = std::make_unique_for_overwrite<uint8_t[]>(kWindowBytes);
+            windowBytes_ = readFully(offset, kWindowBytes, window_.get());
+            windowAt_ = offset;
+            if (windowBytes_ < n) return false;
         }
+        std::memcpy(out.data(), window_.get() + (offset - windowAt_), n);
         return true;
     }
 
   private:
+    static constexpr uint64_t kWindowBytes = 64 * 1024;
+
+    // Up to n bytes from offset: fewer only where the file ends or cannot be read.
+    uint64_t readFully(uint64_t offset, uint64_t n, uint8_t* into) const {
+        uint64_t done = 0;
+        while (done < n) {
+            const ssize_t r = ::pread(fd_, into + done, n - done, static_cast<off_t>(offset + done));
+            if (r < 0 && errno == EINTR) continue;
+            if (r <= 0) break;
+            done += static_cast<uint64_t>(r);
+        }
+        return done;
+    }
+
     int fd_;
+    // The file's bytes from windowAt_ on; left uninitialised, as a scan of a small file reads
+    // only a little of it.
+    mutable std::unique_ptr<uint8_t[]> window_;
+    mutable uint64_t windowAt_ = 0;
+    mutable uint64_t windowBytes_ = 0;
 };
 
 // Walks the records of a file and of its chunks, feeding the callbacks once per schema and
