@@ -14,6 +14,7 @@ add_library(livgm_drivers STATIC
     canimu/fake_can_bus.cpp
     canimu/socketcan_transport.cpp
     camera/aravis_camera.cpp
+    camera/timestamp_latch.cpp
     camera/genicam_settings.cpp
     camera/jpeg_preview.cpp
     camera/pixel_format.cpp
@@ -41,6 +42,7 @@ add_library(livgm_drivers STATIC
     sim/sim_can_imu.cpp
     sim/sim_camera.cpp
     sim/ray_tiles.cpp
+    sim/sim_camera_genicam.cpp
     sim/sim_gige_camera.cpp
     sim/sim_imu.cpp
     sim/sim_l515.cpp

@@ -17,6 +17,14 @@ namespace {
 constexpr auto kStatusPeriod = std::chrono::seconds(1);
 constexpr auto kRetryPeriod = std::chrono::seconds(1);  // looking for a lost camera
 constexpr auto kPopTimeout = std::chrono::milliseconds(20);
+// Latches of the device clock, about ten a second: the clock model keeps the least delayed pair
+// of each second, and on a busy host most latches wait on the scheduler (0.02 to 0.6 ms seen).
+// A latch is two small control transfers each way. They go just after a frame has come, while
+// the camera is between frames: Aravis's fake serves control and stream from one loop, and
+// latches that met its frame times threw frames 12-88 ms off their trigger (a real camera has
+// no such coupling; the timing costs it nothing). A camera without frames is latched anyway.
+constexpr auto kLatchPeriod = std::chrono::milliseconds(80);
+constexpr auto kLatchWithoutFrames = std::chrono::seconds(1);
 
 std::chrono::nanoseconds seconds(double s) {
     return std::chrono::nanoseconds(static_cast<int64_t>(s * 1e9));
@@ -134,6 +142,7 @@ core::Status AravisCamera::open() {
     camera_ = camera, stream_ = stream, applied_ = std::move(applied).value();
     // A camera found again may have restarted its clock and its frame ids.
     clock_->reset();
+    findLatch();
     if (matcher_) matcher_->cameraRestarted();
     lastFrame_ = nextTrigger_ = Clock::now();
     streaming_ = true;
@@ -149,6 +158,32 @@ core::Status AravisCamera::open() {
     }
     everConnected_ = true;
     return core::Status::ok();
+}
+
+void AravisCamera::findLatch() {
+    latch_.reset();
+    nextLatch_ = Clock::now();
+    // On the rig clock (PTP, or the simulator) device times need no model to map them.
+    if (description_.aravis.deviceClock != "free") return;
+    std::string why;
+    latch_ = TimestampLatch::find(camera_, why);
+    if (latch_) {
+        spdlog::info("{}: device clock followed by its timestamp latch ({})", name(), latch_->describe());
+    } else {
+        spdlog::info("{}: no timestamp latch ({}); device times are mapped by the frames' arrival, "
+                     "late by the exposure, readout and transfer", name(), why);
+    }
+}
+
+void AravisCamera::latchDeviceClock(Clock::time_point now) {
+    const auto sample = latch_->sample(camera_);
+    nextLatch_ = now + kLatchPeriod;
+    if (!sample.isOk()) {
+        if (latchFailures_++ == 0) spdlog::warn("{}: timestamp latch: {}", name(), sample.status().message());
+        return;
+    }
+    ++latchSamples_;
+    clock_->observe(sample->deviceNs, sample->rigTime);
 }
 
 void AravisCamera::checkUsbLink(ArvCamera* camera, const AppliedSettings& applied) {
@@ -249,10 +284,15 @@ void AravisCamera::run() {
             nextTrigger_ += period;
             if (nextTrigger_ < now) nextTrigger_ = now + period;
         }
+        bool framed = false;
         if (ArvBuffer* buffer = arv_stream_timeout_pop_buffer(
                 stream_, static_cast<guint64>(std::chrono::duration_cast<std::chrono::microseconds>(kPopTimeout).count()))) {
             handle(buffer);
             arv_stream_push_buffer(stream_, buffer);
+            framed = true;
+        }
+        if (latch_ && now >= nextLatch_ && (framed || now >= nextLatch_ + kLatchWithoutFrames)) {
+            latchDeviceClock(Clock::now());
         }
         if (controlLost_) {
             lose("Aravis reports control of the camera lost");
@@ -323,8 +363,9 @@ void AravisCamera::publish(ArvBuffer* buffer, const void* data, size_t size) {
     // The system timestamp is when the first packet arrived, on CLOCK_REALTIME: rig time.
     const auto receivedNs = static_cast<int64_t>(arv_buffer_get_system_timestamp(buffer));
     auto image = std::make_shared<core::Image>();
-    // A camera without a clock (device time 0) gets its receive time.
-    if (deviceNs != 0) clock_->observe(deviceNs, core::Stamp::fromNanoseconds(receivedNs));
+    // A camera without a clock (device time 0) gets its receive time. Without a latch, the
+    // arrival of its first packet is the pair: late by the exposure, readout and transfer.
+    if (deviceNs != 0 && !latch_) clock_->observe(deviceNs, core::Stamp::fromNanoseconds(receivedNs));
     // Never later than its first packet: a frame exists before it is sent.
     const int64_t mapped =
         deviceNs != 0
@@ -443,7 +484,9 @@ std::map<std::string, uint64_t> AravisCamera::counters() const {
             {"malformed", status_.malformed},
             {"underruns", status_.underruns},
             {"missing_frames", status_.missingFrames},  // frame ids that never arrived
-            {"reconnects", status_.reconnects}};
+            {"reconnects", status_.reconnects},
+            {"clock_latches", latchSamples_.load()},  // pairs from the timestamp latch
+            {"clock_latch_failures", latchFailures_.load()}};
 }
 
 std::string AravisCamera::lastError() const {

@@ -17,6 +17,7 @@
 
 #include "genicam_settings.hpp"
 #include "jpeg_preview.hpp"
+#include "timestamp_latch.hpp"
 #include "usb_link.hpp"
 #include "livgm/core/clock_model.hpp"
 #include "livgm/core/rig_description.hpp"
@@ -60,6 +61,10 @@ class AravisCamera final : public Device {
     // USB3 Vision: warns when the link cannot carry the stream (usb_link.hpp).
     void checkUsbLink(ArvCamera* camera, const AppliedSettings& applied);
     void resetIfStuckOnUsb();
+    // A camera on its own clock (device_clock: free) with a timestamp latch: latches it now and
+    // then, and feeds the pair to the clock model (findLatch at each open says which it is).
+    void findLatch();
+    void latchDeviceClock(Clock::time_point now);
 
     const core::CameraDescription description_;
     core::Bus* bus_ = nullptr;
@@ -76,6 +81,9 @@ class AravisCamera final : public Device {
     std::shared_ptr<core::ClockModel> clock_;
     std::shared_ptr<core::ExposureMatcher> matcher_;
     std::optional<JpegPreview> preview_;
+    std::optional<TimestampLatch> latch_;  // empty: the clock model is fed by frame arrivals
+    Clock::time_point nextLatch_{};
+    std::atomic<uint64_t> latchSamples_{0}, latchFailures_{0};
     Clock::time_point lastFrame_{};
     Clock::time_point nextAttempt_{};
     Clock::time_point nextTrigger_{};

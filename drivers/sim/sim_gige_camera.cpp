@@ -4,15 +4,14 @@
 #include <spdlog/spdlog.h>
 
 #include <time.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
-#include <regex>
 
 #include "../camera/pixel_format.hpp"
+#include "sim_camera_genicam.hpp"
 #include "livgm/drivers/simulated_camera.hpp"
 
 namespace livgm::drivers::sim {
@@ -28,27 +27,11 @@ constexpr guint32 kFakeSoftwareSource = 1;
 // trigger it finds early (a 10 ms lead gave a frame 71 ms into a slot under load).
 int64_t triggerLeadNs(int64_t periodNs) { return std::min<int64_t>(2'000'000, periodNs / 4); }
 
-// The fake's own GenICam file with TriggerSource's Line0 moved onto the software trigger's
-// value (and Software off it), written to a temporary file; empty when the text is not the
-// file this was written against.
-std::string genicamWithLine0Bridged(const std::string& serial) {
-    ArvFakeCamera* stock = arv_fake_camera_new(serial.c_str());
-    size_t size = 0;
-    const char* xml = arv_fake_camera_get_genicam_xml(stock, &size);
-    std::string text(xml ? xml : "", xml ? size : 0);
-    g_object_unref(stock);
-    const std::regex line0(R"((<EnumEntry Name="Line0"[^>]*>\s*<Value>)0(</Value>))");
-    const std::regex software(R"((<EnumEntry Name="Software"[^>]*>\s*<Value>)1(</Value>))");
-    if (!std::regex_search(text, line0) || !std::regex_search(text, software)) return {};
-    text = std::regex_replace(text, line0, "$011$2");
-    text = std::regex_replace(text, software, "$012$2");
-    char path[] = "/tmp/livgm-sim-camera-XXXXXX.xml";
-    const int fd = mkstemps(path, 4);
-    if (fd < 0) return {};
-    const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-    close(fd);
-    return written ? path : std::string();
-}
+// How often the latch loop looks at the timestamp control register: often while the driver
+// latches (its count is then at most this late), seldom while nobody does.
+constexpr auto kLatchLookActive = std::chrono::microseconds(50);
+constexpr auto kLatchLookIdle = std::chrono::milliseconds(1);
+constexpr auto kLatchActiveFor = std::chrono::seconds(3);
 
 }  // namespace
 
@@ -60,23 +43,21 @@ SimGigeCamera::SimGigeCamera(const core::CameraDescription& description,
 
 SimGigeCamera::~SimGigeCamera() {
     (void)stop();
+    stopLatch_ = true;
+    if (latchLoop_.joinable()) latchLoop_.join();
     if (camera_) g_object_unref(camera_);
     if (!genicamFile_.empty()) std::remove(genicamFile_.c_str());
 }
 
 core::Status SimGigeCamera::configure(core::Bus&) {
     const auto& sim = description_.aravis.simulator;
-    if (description_.aravis.trigger == "line0") {
-        genicamFile_ = genicamWithLine0Bridged(sim.serial);
-        if (genicamFile_.empty()) {
-            state_ = DeviceState::Error;
-            return core::Status(core::StatusCode::Internal,
-                                name_ + ": this Aravis's fake-camera GenICam file is not the one "
-                                        "the Line0 bridge knows (TriggerSource Line0 = 0, Software = 1)");
-        }
+    auto genicam = writeSimulatedCameraGenicam(sim.serial, description_.aravis.trigger == "line0");
+    if (!genicam.isOk()) {
+        state_ = DeviceState::Error;
+        return core::Status(genicam.status().code(), name_ + ": " + genicam.status().message());
     }
-    camera_ = arv_gv_fake_camera_new_full(sim.ip.c_str(), sim.serial.c_str(),
-                                          genicamFile_.empty() ? nullptr : genicamFile_.c_str());
+    genicamFile_ = *genicam;
+    camera_ = arv_gv_fake_camera_new_full(sim.ip.c_str(), sim.serial.c_str(), genicamFile_.c_str());
     if (!camera_ || !arv_gv_fake_camera_is_running(camera_)) {
         if (camera_) g_object_unref(camera_), camera_ = nullptr;
         state_ = DeviceState::Error;
@@ -88,6 +69,7 @@ core::Status SimGigeCamera::configure(core::Bus&) {
     arv_fake_camera_set_fill_pattern(fake, &SimGigeCamera::fill, this);
     // The fake's frame period when a trigger mode is on and nothing else sets it.
     arv_fake_camera_set_trigger_frequency(fake, description_.rateHz);
+    if (!latchLoop_.joinable()) latchLoop_ = std::thread([this] { runLatch(); });
     spdlog::info("{}: simulated {}x{} camera serving GigE Vision on {} (serial {})", name_,
                  description_.width, description_.height, sim.ip, sim.serial);
     state_ = DeviceState::Configured;
@@ -95,7 +77,7 @@ core::Status SimGigeCamera::configure(core::Bus&) {
 }
 
 core::Status SimGigeCamera::start() {
-    if (!genicamFile_.empty() && !triggerLine_.joinable()) {
+    if (description_.aravis.trigger == "line0" && !triggerLine_.joinable()) {
         stopTriggers_ = false;
         triggerLine_ = std::thread([this] { runTriggerLine(); });
     }
@@ -187,6 +169,36 @@ void SimGigeCamera::runTriggerLine() {
     }
 }
 
+int64_t SimGigeCamera::deviceTimeNs(core::Stamp rig) const {
+    const auto& clock = description_.aravis.simulator.clock;
+    return clock.ideal() ? rig.nanoseconds() : clock.deviceNs((rig - powerOn_).count());
+}
+
+// The fake answers a write to the timestamp control register by storing it, and a read of the
+// value register with whatever is there: this loop is the camera's latch. The count it latches
+// is of the look that finds the write (late by up to one look), and so of a moment before the
+// driver's read that returns it: inside the driver's round trip, as a real camera's latch is.
+void SimGigeCamera::runLatch() {
+    ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(camera_);
+    auto lastLatch = std::chrono::steady_clock::now() - kLatchActiveFor;
+    while (!stopLatch_) {
+        guint32 control = 0;
+        arv_fake_camera_read_register(fake, kTimestampControlRegister, &control);
+        if (control & kTimestampControlLatch) {
+            const auto ticks = static_cast<uint64_t>(deviceTimeNs(core::rigNow()));
+            uint8_t bigEndian[8];
+            for (int i = 0; i < 8; ++i) bigEndian[i] = static_cast<uint8_t>(ticks >> (56 - 8 * i));
+            arv_fake_camera_write_memory(fake, kTimestampValueRegister, sizeof bigEndian, bigEndian);
+            arv_fake_camera_write_register(fake, kTimestampControlRegister, 0);
+            lastLatch = std::chrono::steady_clock::now();
+            ++latches_;
+        }
+        const bool active = std::chrono::steady_clock::now() - lastLatch < kLatchActiveFor;
+        std::this_thread::sleep_for(active ? std::chrono::nanoseconds(kLatchLookActive)
+                                           : std::chrono::nanoseconds(kLatchLookIdle));
+    }
+}
+
 // On the fake's own thread, once the buffer has its size, format and timestamp.
 void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPixelFormat format) {
     auto* camera = static_cast<SimGigeCamera*>(self);
@@ -215,9 +227,8 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
     // The fake stamps the frame with its exposure in rig time; a camera with a clock of its own
     // sends that clock's time instead (the GVSP leader is built from the buffer after this).
     const auto stamp = core::Stamp::fromNanoseconds(static_cast<int64_t>(arv_buffer_get_timestamp(buffer)));
-    const auto& clock = d.aravis.simulator.clock;
-    if (!clock.ideal()) {
-        arv_buffer_set_timestamp(buffer, static_cast<guint64>(clock.deviceNs((stamp - camera->powerOn_).count())));
+    if (!d.aravis.simulator.clock.ideal()) {
+        arv_buffer_set_timestamp(buffer, static_cast<guint64>(camera->deviceTimeNs(stamp)));
     }
     const auto image = camera->renderer_.render(stamp);
     std::memcpy(data, image->data.data(), std::min(size, image->data.size()));
@@ -227,6 +238,7 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
 std::map<std::string, uint64_t> SimGigeCamera::counters() const {
     return {{"frames", frames_.load()}, {"unrenderable", unrenderable_.load()},
             {"trigger_edges", edges_.load()}, {"missed_triggers", missed_.load()},
+            {"clock_latches", latches_.load()},
             {"clock_power_on_ns", static_cast<uint64_t>(powerOn_.nanoseconds())}};
 }
 

@@ -5,13 +5,13 @@
 // the frame's timestamp (SimCamera's renderer: Bayer as the rig file says, global shutter,
 // exposure blur), so the real driver (drivers/camera) runs unchanged over a real protocol.
 // The frame timestamps are rig time (the fake stamps frames with CLOCK_REALTIME), which the rig
-// file says with aravis.device_clock: rig.
+// file says with aravis.device_clock: rig, unless simulator.clock gives the camera a clock of its
+// own; its timestamp latch reads the same clock.
 // Line0, the rig's hardware trigger: Aravis's GigE fake sends nothing in Line0 mode, so for a
-// rig file that triggers on Line0 the simulator serves the fake's GenICam file with the
-// TriggerSource entries renumbered (Line0 takes the value the fake treats as its software
-// trigger) and fires that trigger itself on a simulated trigger line: rising edges at the
-// rig's rate, phase-locked to rig time (at 10 Hz at .000, .100, ... of each second), until the
-// sync service's GPIO drives it. The driver sees the features it sees on the real camera.
+// rig file that triggers on Line0 the simulator serves a GenICam file with the TriggerSource
+// entries renumbered (sim_camera_genicam.hpp) and fires the fake's software trigger itself on a
+// simulated trigger line: rising edges at the rig's rate, phase-locked to rig time (at 10 Hz at
+// .000, .100, ... of each second), or the sync service's fake GPIO line where there is one. The driver sees the features it sees on the real camera.
 #pragma once
 
 #include <arv.h>
@@ -54,6 +54,9 @@ class SimGigeCamera final : public Device {
 
   private:
     void runTriggerLine();
+    void runLatch();  // serves the timestamp latch (sim_camera_genicam.hpp)
+    // The camera's own clock at a rig time: rig time itself unless simulator.clock gives it one.
+    int64_t deviceTimeNs(core::Stamp rig) const;
     int64_t triggerPeriodNs() const { return std::llround(1e9 / description_.rateHz); }
     // When to set the fake's software trigger next; empty when stopping.
     std::optional<int64_t> nextTriggerAt();
@@ -74,7 +77,7 @@ class SimGigeCamera final : public Device {
     std::atomic<DeviceState> state_{DeviceState::Unconfigured};
     std::atomic<uint64_t> frames_{0};
     std::atomic<uint64_t> unrenderable_{0};  // a size or format the world is not drawn in
-    std::string genicamFile_;                  // the renumbered GenICam file (Line0 rigs)
+    std::string genicamFile_;  // the GenICam file it serves (sim_camera_genicam.hpp)
     std::thread triggerLine_;
     std::atomic<bool> stopTriggers_{false};
     std::atomic<uint64_t> edges_{0};
@@ -82,6 +85,9 @@ class SimGigeCamera final : public Device {
     // With simulator.clock: when its own clock started (rig time); frames carry that clock's time.
     const core::Stamp powerOn_ = core::rigNow() - std::chrono::seconds(4321);
     std::shared_ptr<LineInput> line_;  // set when driven by the rig's trigger line
+    std::thread latchLoop_;
+    std::atomic<bool> stopLatch_{false};
+    std::atomic<uint64_t> latches_{0};
 };
 
 }  // namespace livgm::drivers::sim

@@ -144,6 +144,8 @@ TEST(AravisCamera, StreamsBayerFramesFreeRunningAtTheRigRate) {
     EXPECT_TRUE(seen.status.front()->connected);
     EXPECT_NE(seen.status.front()->device.find("LIVGMTEST"), std::string::npos) << seen.status.front()->device;
     EXPECT_EQ(camera.status().malformed, 0u);
+    // Aravis's fake has no timestamp latch: its clock is followed by the frames' arrival.
+    EXPECT_EQ(camera.counters().at("clock_latches"), 0u);
 }
 
 TEST(AravisCamera, TheJpegPreviewComesAtItsOwnRateBesideTheRawFrames) {

@@ -3,6 +3,8 @@
 // byte for byte, and the stream keeps the rig rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 #include <thread>
 
@@ -70,6 +72,66 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
         EXPECT_TRUE(images[i]->data == expected->data) << "frame " << i;
     }
     EXPECT_EQ(simulator.counters().at("unrenderable"), 0u);
+}
+
+// A camera with a clock of its own, 3 ms off and 50 ppm fast (the sync tests' fault): the driver
+// follows it through the camera's timestamp latch, so that once the clock model has a drift (a
+// span of 4 s of windows, sync/src/min_delay_clock.cpp) a device time maps onto rig time within
+// 100 us of the truth. The frames' arrival alone would give that offset plus the exposure,
+// readout and transfer (milliseconds).
+TEST(SimGigeCamera, ItsTimestampLatchMapsTheCamerasOwnClockOntoRigTime) {
+    const auto world = emptyWorld();
+    auto d = simulatedCamera();
+    d.aravis.deviceClock = "free";
+    d.aravis.simulator.clock = {50, 3'000'000};
+    core::Bus bus;
+    sim::SimGigeCamera simulator(d, world);
+    ASSERT_TRUE(simulator.configure(bus).isOk());
+    const auto clock = std::make_shared<sync::MinDelayClock>();
+    camera::AravisCamera driver(d, clock, nullptr);
+    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
+    auto queue = bus.subscribe("test", 1000);
+    ASSERT_TRUE(driver.start().isOk());
+    std::this_thread::sleep_for(7500ms);
+    ASSERT_TRUE(driver.stop().isOk());
+
+    // Ten latches a second; a latch the simulator has not served by the last re-read fails and
+    // is counted.
+    const auto counted = driver.counters();
+    EXPECT_GE(counted.at("clock_latches"), 60u);
+    EXPECT_LE(counted.at("clock_latch_failures"), 5u);
+    EXPECT_GE(simulator.counters().at("clock_latches"), counted.at("clock_latches"));
+    const auto powerOn = static_cast<int64_t>(simulator.counters().at("clock_power_on_ns"));
+    const auto& truth = d.aravis.simulator.clock;
+    const auto rigOf = [&](int64_t deviceNs) {
+        return powerOn + static_cast<int64_t>(static_cast<double>(deviceNs - truth.offsetNs) / (1 + truth.driftPpm * 1e-6));
+    };
+    const int64_t deviceNow = truth.deviceNs((core::rigNow() - core::Stamp::fromNanoseconds(powerOn)).count());
+    ASSERT_TRUE(clock->toRig(deviceNow).has_value());
+    const auto estimate = clock->estimate();
+    EXPECT_NEAR(static_cast<double>(clock->toRig(deviceNow)->nanoseconds() - rigOf(deviceNow)), 0, 100'000)
+        << "drift " << estimate.driftPpm << " ppm from " << estimate.pairs << " pairs, " << estimate.outliers << " outliers";
+
+    // Each frame of the last second: its stamp is its exposure in rig time, within 100 us.
+    size_t checked = 0;
+    int64_t first = 0;
+    double worstUs = 0;
+    while (auto m = queue->pop(0ms)) {
+        if (m->topic != "/camera/frame_info") continue;
+        const auto& info = *std::get<std::shared_ptr<const core::FrameInfo>>(m->payload);
+        if (first == 0) first = info.header.stamp.nanoseconds();
+        if (info.header.stamp.nanoseconds() - first < 6'500'000'000) continue;
+        ++checked;
+        worstUs = std::max(worstUs, std::abs(static_cast<double>(info.header.stamp.nanoseconds() - rigOf(info.deviceTimeNs))) / 1e3);
+        EXPECT_NEAR(static_cast<double>(info.header.stamp.nanoseconds() - rigOf(info.deviceTimeNs)), 0, 100'000)
+            << "frame " << info.frameId;
+    }
+    EXPECT_GE(checked, 7u);  // 10 at 10 Hz
+    std::printf("latch: %llu latches (%llu failed); the model's drift %.2f ppm; a device time now maps %.1f us "
+                "off the truth; the last second's frames at most %.1f us\n",
+                static_cast<unsigned long long>(counted.at("clock_latches")),
+                static_cast<unsigned long long>(counted.at("clock_latch_failures")), estimate.driftPpm,
+                static_cast<double>(clock->toRig(deviceNow)->nanoseconds() - rigOf(deviceNow)) / 1e3, worstUs);
 }
 
 // Line0 with no rig trigger line to follow (`livgm sim camera` as its own process): the camera's

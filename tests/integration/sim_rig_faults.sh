@@ -4,7 +4,7 @@
 # triggers pass without exposing, a camera clock of its own (-50 ppm, -3 ms) and a LiDAR clock
 # of its own (+50 ppm, +3 ms). Recorded, then judged by what the simulator knows: every frame
 # that took an edge took its own edge and time (tests/interop/trigger_truth.mjs), and the
-# LiDAR's clock model is within 100 us and 1 ppm of the simulated clock
+# LiDAR's and the camera's clock models are within 100 us and 1 ppm of their simulated clocks
 # (tests/interop/clock_truth.mjs).
 # Usage: sim_rig_faults.sh LIVGM SOURCE_DIR WORKDIR
 set -uo pipefail
@@ -50,7 +50,12 @@ check "the LiDAR clock's offset is within 100 us of the truth ($(json 'j.offset_
     holds "Math.abs($(json 'j.offset_error_us' <<<"$clock")) <= 100"
 check "the LiDAR clock's drift is within 1 ppm of the truth ($(json 'j.drift_error_ppm' <<<"$clock") ppm)" \
     holds "Math.abs($(json 'j.drift_error_ppm' <<<"$clock")) <= 1"
-# The camera's model pairs device times with the first packet's arrival, so it carries the
-# frame's transfer (tens of ms here, with the render); the trigger edges give the stamps.
-echo "the camera's clock model: $(node "$src/tests/interop/clock_truth.mjs" "$log" camera/camera "$camera_on" -50 -3)"
+# The camera's model is fed by its timestamp latch, not by the frames' arrival (which carries
+# the exposure, render and transfer); the trigger edges still give the frames their stamps.
+clock=$(node "$src/tests/interop/clock_truth.mjs" "$log" camera/camera "$camera_on" -50 -3)
+echo "the camera's clock model against its simulated clock: $clock"
+check "the camera clock's offset is within 100 us of the truth ($(json 'j.offset_error_us' <<<"$clock") us)" \
+    holds "Math.abs($(json 'j.offset_error_us' <<<"$clock")) <= 100"
+check "the camera clock's drift is within 1 ppm of the truth ($(json 'j.drift_error_ppm' <<<"$clock") ppm)" \
+    holds "Math.abs($(json 'j.drift_error_ppm' <<<"$clock")) <= 1"
 finish
