@@ -169,6 +169,10 @@ void SimGigeCamera::runTriggerLine() {
     }
 }
 
+void SimGigeCamera::changeRegisterBehindTheDriver(uint32_t address, uint32_t value) {
+    arv_fake_camera_write_register(arv_gv_fake_camera_get_fake_camera(camera_), address, value);
+}
+
 int64_t SimGigeCamera::deviceTimeNs(core::Stamp rig) const {
     const auto& clock = description_.aravis.simulator.clock;
     return clock.ideal() ? rig.nanoseconds() : clock.deviceNs((rig - powerOn_).count());

@@ -45,6 +45,11 @@ class SimGigeCamera final : public Device {
     DeviceState state() const override { return state_.load(); }
     std::map<std::string, uint64_t> counters() const override;
 
+    // A fault for tests: one of the fake's registers changed behind the driver's back, as a
+    // second controller or the camera's firmware might (a width, a pixel format). After
+    // configure().
+    void changeRegisterBehindTheDriver(uint32_t address, uint32_t value);
+
     // Rising edges of the simulated trigger line so far.
     uint64_t triggerEdges() const { return edges_.load(); }
     // Line0 from the rig's trigger line (the sync service's fake chip) in place of the camera's

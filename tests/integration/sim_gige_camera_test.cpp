@@ -134,6 +134,55 @@ TEST(SimGigeCamera, ItsTimestampLatchMapsTheCamerasOwnClockOntoRigTime) {
                 static_cast<double>(clock->toRig(deviceNow)->nanoseconds() - rigOf(deviceNow)) / 1e3, worstUs);
 }
 
+// Bad input from the camera side: its registers changed behind the driver, as a second
+// controller or the camera's firmware might. Frames of another width (half the bytes the driver
+// set the stream for), then of another pixel format, are counted as malformed and named in the
+// status; none is published, and good frames come again once the registers are back. (A wider
+// frame cannot be tested this way: Aravis's fake then sends its old buffer unchanged.)
+TEST(SimGigeCamera, FramesOfAnotherSizeOrFormatThanSetAreCountedAndNeverPublished) {
+    constexpr uint32_t kWidthRegister = 0x100, kPixelFormatRegister = 0x128;  // the fake's
+    constexpr uint32_t kMono8 = 0x01080001, kBayerRG8 = 0x01080009;
+    const auto world = emptyWorld();
+    const auto d = simulatedCamera();  // 320 x 256 BayerRG8 at 10 Hz
+    core::Bus bus;
+    sim::SimGigeCamera simulator(d, world);
+    ASSERT_TRUE(simulator.configure(bus).isOk());
+    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
+    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
+    auto queue = bus.subscribe("test", 1000);
+    ASSERT_TRUE(driver.start().isOk());
+    const auto during = [&](uint32_t address, uint32_t value, uint32_t restore) {
+        std::this_thread::sleep_for(500ms);
+        simulator.changeRegisterBehindTheDriver(address, value);
+        std::this_thread::sleep_for(500ms);
+        simulator.changeRegisterBehindTheDriver(address, restore);
+        return driver.status();
+    };
+    const auto narrow = during(kWidthRegister, 160, 320);
+    EXPECT_GE(narrow.malformed, 3u);
+    EXPECT_NE(narrow.lastError.find("a 160x256 frame where 320x256 was set"), std::string::npos) << narrow.lastError;
+    const auto mono = during(kPixelFormatRegister, kMono8, kBayerRG8);
+    EXPECT_GE(mono.malformed, narrow.malformed + 3);
+    EXPECT_NE(mono.lastError.find("pixel format 0x01080001 where BayerRG8"), std::string::npos) << mono.lastError;
+    std::this_thread::sleep_for(700ms);
+    ASSERT_TRUE(driver.stop().isOk());
+    const auto after = driver.status();
+    EXPECT_GE(after.frames, mono.frames + 4) << "no good frame once the registers were back";
+    EXPECT_EQ(after.malformed, mono.malformed);
+    size_t published = 0;
+    while (auto m = queue->pop(0ms)) {
+        if (m->topic != "/camera/image_raw") continue;
+        const auto& image = *std::get<std::shared_ptr<const core::Image>>(m->payload);
+        ++published;
+        EXPECT_EQ(image.width, 320u);
+        EXPECT_EQ(image.data.size(), 320u * 256u);
+    }
+    EXPECT_EQ(published, after.frames);
+    std::printf("behind the driver: %llu malformed (%llu of another width), %zu good frames published\n",
+                static_cast<unsigned long long>(after.malformed),
+                static_cast<unsigned long long>(narrow.malformed), published);
+}
+
 // Line0 with no rig trigger line to follow (`livgm sim camera` as its own process): the camera's
 // own timer makes edges on the rig clock's 100 ms grid, and each exposes one frame, stamped just
 // after its edge (1-300 us seen on an idle

@@ -72,7 +72,9 @@ check "a chip that is not there is exit 1 and says so ($(cat "$work/nochip.err")
 # so its point stamps count from the generated edges (timestamp type 4) and the scans fall on
 # the 100 ms grid of rig time, within the edges' lateness.
 sed 's/^      time_sync: none .*/      time_sync: pps/' "$src/hw/rigs/sim.yaml" >"$work/sim_pps.yaml"
-"$livgm" record --rig "$work/sim_pps.yaml" --duration 5s --out "$work/rec" >/dev/null 2>"$work/rec.err"
+# 6 s: the Avia reports initialising for its first 2 s, and the driver finds it by its broadcast,
+# once a second; under a fresh-clone ctest -j2 the scans began only 2.7 s into a 5 s recording.
+"$livgm" record --rig "$work/sim_pps.yaml" --duration 6s --out "$work/rec" >/dev/null 2>"$work/rec.err"
 rc=$?
 check "record of the sim rig on PPS sync exits 0 ($(tail -1 "$work/rec.err"))" test $rc -eq 0
 log=$(ls "$work"/rec/*/log_000.mcap)
@@ -81,13 +83,17 @@ check "the Avia reports its time sync as PPS" grep -q "time sync: PPS" "$work/re
 node "$src/tests/interop/topic_stamps.mjs" "$log" /livox/scan_info >"$work/scans.txt"
 off_grid=$(node -e '
   const s = require("fs").readFileSync(process.argv[1], "utf8").trim().split("\n").map(BigInt);
-  // Scans after the first PPS edge: within 1 ms of the grid, and how far at most.
-  const off = s.map(t => Number(t % 100000000n)).filter(o => o < 1000000);
-  console.log(off.length, s.length, Math.max(...off));' "$work/scans.txt")
-read -r on total worst <<<"$off_grid"
-echo "PPS: $on of $total scans on the 100 ms grid, the furthest $worst ns after it"
-check "the scans after the first PPS edge start on the 100 ms grid ($on of $total, worst $worst ns)" \
-    holds "$on >= $total - 20 && $on >= 25 && $worst < 1000000"
+  // Before the first PPS edge (up to a second of scans) the stamps count from power-on; from
+  // the first scan on the grid on, they are within 1 ms of it but where a PPS edge itself came
+  // late (once 2.35 ms, under a fresh-clone ctest -j2: the software PPS shares the cores).
+  const off = s.map(t => Number(t % 100000000n));
+  const locked = off.slice(Math.max(0, off.findIndex(o => o < 1000000)));
+  const on = locked.filter(o => o < 1000000);
+  console.log(on.length, locked.length, s.length, Math.max(...on));' "$work/scans.txt")
+read -r on locked total worst <<<"$off_grid"
+echo "PPS: $on of the $locked scans from the first on the 100 ms grid ($total in all), the furthest $worst ns after it"
+check "the scans after the first PPS edge start on the 100 ms grid ($on of $locked, worst $worst ns)" \
+    holds "$on >= $locked - 2 && $on >= 15 && $total - $locked <= 11 && $worst < 1000000"
 
 # PTP: two namespaces joined by a veth pair.
 if ! command -v ptp4l >/dev/null || ! ip netns add livgm-ptp-m 2>/dev/null; then
