@@ -46,16 +46,30 @@ core::CameraDescription line0Camera() {
     return d;
 }
 
-TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
-    const auto world = emptyWorld();
-    const auto d = simulatedCamera();
+// The simulated camera and the real driver, streaming from it over GigE Vision on loopback.
+struct Streaming {
+    explicit Streaming(const core::CameraDescription& d,
+                       std::shared_ptr<core::ClockModel> clock = std::make_shared<sync::MinDelayClock>())
+        : world(emptyWorld()), simulator(d, world), driver(d, std::move(clock), nullptr) {}
+    std::shared_ptr<const sim::World> world;
     core::Bus bus;
-    sim::SimGigeCamera simulator(d, world);
-    ASSERT_TRUE(simulator.configure(bus).isOk());
-    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
-    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
-    auto queue = bus.subscribe("test", 1000);
-    ASSERT_TRUE(driver.start().isOk());
+    sim::SimGigeCamera simulator;
+    camera::AravisCamera driver;
+    std::shared_ptr<core::MessageQueue> queue;
+};
+
+void startStreaming(Streaming& s) {
+    ASSERT_TRUE(s.simulator.configure(s.bus).isOk());
+    ASSERT_TRUE(s.driver.configure(s.bus).isOk()) << s.driver.lastError();
+    s.queue = s.bus.subscribe("test", 1000);
+    ASSERT_TRUE(s.driver.start().isOk());
+}
+
+TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
+    const auto d = simulatedCamera();
+    Streaming s(d);
+    ASSERT_NO_FATAL_FAILURE(startStreaming(s));
+    auto& [world, bus, simulator, driver, queue] = s;
     std::this_thread::sleep_for(2000ms);
     ASSERT_TRUE(driver.stop().isOk());
     std::vector<std::shared_ptr<const core::Image>> images;
@@ -80,18 +94,13 @@ TEST(SimGigeCamera, ServesTheWorldRenderedAtEachFramesStampOverGigeVision) {
 // 100 us of the truth. The frames' arrival alone would give that offset plus the exposure,
 // readout and transfer (milliseconds).
 TEST(SimGigeCamera, ItsTimestampLatchMapsTheCamerasOwnClockOntoRigTime) {
-    const auto world = emptyWorld();
     auto d = simulatedCamera();
     d.aravis.deviceClock = "free";
     d.aravis.simulator.clock = {50, 3'000'000};
-    core::Bus bus;
-    sim::SimGigeCamera simulator(d, world);
-    ASSERT_TRUE(simulator.configure(bus).isOk());
     const auto clock = std::make_shared<sync::MinDelayClock>();
-    camera::AravisCamera driver(d, clock, nullptr);
-    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
-    auto queue = bus.subscribe("test", 1000);
-    ASSERT_TRUE(driver.start().isOk());
+    Streaming s(d, clock);
+    ASSERT_NO_FATAL_FAILURE(startStreaming(s));
+    auto& [world, bus, simulator, driver, queue] = s;
     std::this_thread::sleep_for(7500ms);
     ASSERT_TRUE(driver.stop().isOk());
 
@@ -142,15 +151,9 @@ TEST(SimGigeCamera, ItsTimestampLatchMapsTheCamerasOwnClockOntoRigTime) {
 TEST(SimGigeCamera, FramesOfAnotherSizeOrFormatThanSetAreCountedAndNeverPublished) {
     constexpr uint32_t kWidthRegister = 0x100, kPixelFormatRegister = 0x128;  // the fake's
     constexpr uint32_t kMono8 = 0x01080001, kBayerRG8 = 0x01080009;
-    const auto world = emptyWorld();
-    const auto d = simulatedCamera();  // 320 x 256 BayerRG8 at 10 Hz
-    core::Bus bus;
-    sim::SimGigeCamera simulator(d, world);
-    ASSERT_TRUE(simulator.configure(bus).isOk());
-    camera::AravisCamera driver(d, std::make_shared<sync::MinDelayClock>(), nullptr);
-    ASSERT_TRUE(driver.configure(bus).isOk()) << driver.lastError();
-    auto queue = bus.subscribe("test", 1000);
-    ASSERT_TRUE(driver.start().isOk());
+    Streaming s(simulatedCamera());  // 320 x 256 BayerRG8 at 10 Hz
+    ASSERT_NO_FATAL_FAILURE(startStreaming(s));
+    auto& [world, bus, simulator, driver, queue] = s;
     const auto during = [&](uint32_t address, uint32_t value, uint32_t restore) {
         std::this_thread::sleep_for(500ms);
         simulator.changeRegisterBehindTheDriver(address, value);

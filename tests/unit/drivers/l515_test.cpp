@@ -3,12 +3,15 @@
 // and the l515 driver reading the fake node with the faults of a field rig; then the simulated
 // L515 served through the fake to the real driver code.
 #include <gtest/gtest.h>
+
 #include <poll.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <thread>
 
@@ -30,9 +33,15 @@ namespace fs = std::filesystem;
 
 int64_t monotonicNowNs() { return core::clockNowNs(CLOCK_MONOTONIC); }
 
+// The least of a few back-to-back reads: one read pre-empted between its two clocks is late by
+// the pre-emption, and the driver's own model keeps the least-delayed pair too.
 int64_t realtimeMinusMonotonicNs() {
-    const int64_t monotonic = core::clockNowNs(CLOCK_MONOTONIC);
-    return core::clockNowNs(CLOCK_REALTIME) - monotonic;
+    int64_t least = std::numeric_limits<int64_t>::max();
+    for (int i = 0; i < 8; ++i) {
+        const int64_t monotonic = core::clockNowNs(CLOCK_MONOTONIC);
+        least = std::min(least, core::clockNowNs(CLOCK_REALTIME) - monotonic);
+    }
+    return least;
 }
 
 v4l2_format pixFormat(uint32_t fourcc, uint32_t w, uint32_t h) {

@@ -298,7 +298,12 @@ TEST(Recorder, AHungDiskShowsAsAStallAndTheQueueStaysBounded) {
     EXPECT_GT(drops.dropped, 0u);
     EXPECT_GT(drops.droppedByTopic.at("/livox/imu"), 0u);
     disk.setHang(false);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // The writer goes on once the disk answers: within 2 s even on a loaded machine (300 ms was
+    // 50 ms short under a fresh-clone ctest -j2).
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (recorder.value()->stalledFor() >= std::chrono::milliseconds(250) && std::chrono::steady_clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     EXPECT_LT(recorder.value()->stalledFor(), std::chrono::milliseconds(250));
     bus.close();
     EXPECT_TRUE(recorder.value()->finish().isOk());
