@@ -2,6 +2,7 @@
 #include "sim_camera_genicam.hpp"
 
 #include <arv.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -10,54 +11,44 @@
 namespace livgm::drivers::sim {
 namespace {
 
-// Named as on GigE Vision cameras (the Hikrobot MV-CA013 family among them). The value is not
-// cached by the host: each read must reach the camera.
-constexpr const char* kTimestampFeatures = R"(
+// An IntReg node on the device port, big-endian and unsigned as the bootstrap registers are;
+// `cached` false: each read must reach the camera.
+std::string registerNode(const char* name, uint32_t address, int length, const char* access, bool cached = true) {
+    return fmt::format(R"(
+	<IntReg Name="{}" NameSpace="Custom">
+		<Address>0x{:x}</Address>
+		<Length>{}</Length>
+		<AccessMode>{}</AccessMode>
+		<pPort>Device</pPort>{}
+		<Sign>Unsigned</Sign>
+		<Endianess>BigEndian</Endianess>
+	</IntReg>
+)",
+                       name, address, length, access, cached ? "" : "\n\t\t<Cachable>NoCache</Cachable>");
+}
+
+// Named as on GigE Vision cameras (the Hikrobot MV-CA013 family among them).
+std::string timestampFeatures() {
+    return R"(
 	<Command Name="GevTimestampControlLatch" NameSpace="Standard">
 		<Description>Latches the timestamp counter into GevTimestampValue.</Description>
 		<pValue>GevTimestampControlRegister</pValue>
 		<CommandValue>2</CommandValue>
 	</Command>
-
-	<IntReg Name="GevTimestampControlRegister" NameSpace="Custom">
-		<Address>0x944</Address>
-		<Length>4</Length>
-		<AccessMode>WO</AccessMode>
-		<pPort>Device</pPort>
-		<Sign>Unsigned</Sign>
-		<Endianess>BigEndian</Endianess>
-	</IntReg>
-
+)" + registerNode("GevTimestampControlRegister", kTimestampControlRegister, 4, "WO") +
+           R"(
 	<Integer Name="GevTimestampValue" NameSpace="Standard">
 		<Description>The timestamp counter as last latched, in ticks.</Description>
 		<pValue>GevTimestampValueRegister</pValue>
 	</Integer>
-
-	<IntReg Name="GevTimestampValueRegister" NameSpace="Custom">
-		<Address>0x948</Address>
-		<Length>8</Length>
-		<AccessMode>RO</AccessMode>
-		<pPort>Device</pPort>
-		<Cachable>NoCache</Cachable>
-		<Sign>Unsigned</Sign>
-		<Endianess>BigEndian</Endianess>
-	</IntReg>
-
+)" + registerNode("GevTimestampValueRegister", kTimestampValueRegister, 8, "RO", false) +
+           R"(
 	<Integer Name="GevTimestampTickFrequency" NameSpace="Standard">
 		<Description>Ticks of the timestamp counter per second.</Description>
 		<pValue>GevTimestampTickFrequencyRegister</pValue>
 	</Integer>
-
-	<IntReg Name="GevTimestampTickFrequencyRegister" NameSpace="Custom">
-		<Address>0x93c</Address>
-		<Length>8</Length>
-		<AccessMode>RO</AccessMode>
-		<pPort>Device</pPort>
-		<Sign>Unsigned</Sign>
-		<Endianess>BigEndian</Endianess>
-	</IntReg>
-
-)";
+)" + registerNode("GevTimestampTickFrequencyRegister", kTimestampTickFrequencyRegister, 8, "RO") + "\n";
+}
 
 core::Status unknownFile(const std::string& what) {
     return core::Status(core::StatusCode::Internal,
@@ -76,7 +67,7 @@ core::Result<std::string> simulatedCameraGenicam(const std::string& serial, bool
     const auto end = text.rfind("</RegisterDescription>");
     if (end == std::string::npos) return unknownFile("no </RegisterDescription>");
     if (text.find("GevTimestampControlLatch") != std::string::npos) return unknownFile("it has a timestamp latch");
-    text.insert(end, kTimestampFeatures);
+    text.insert(end, timestampFeatures());
     if (bridgeLine0) {
         const std::regex line0(R"((<EnumEntry Name="Line0"[^>]*>\s*<Value>)0(</Value>))");
         const std::regex software(R"((<EnumEntry Name="Software"[^>]*>\s*<Value>)1(</Value>))");

@@ -231,9 +231,7 @@ void SimGigeCamera::fill(ArvBuffer* buffer, void* self, guint32, guint32, ArvPix
     // The fake stamps the frame with its exposure in rig time; a camera with a clock of its own
     // sends that clock's time instead (the GVSP leader is built from the buffer after this).
     const auto stamp = core::Stamp::fromNanoseconds(static_cast<int64_t>(arv_buffer_get_timestamp(buffer)));
-    if (!d.aravis.simulator.clock.ideal()) {
-        arv_buffer_set_timestamp(buffer, static_cast<guint64>(camera->deviceTimeNs(stamp)));
-    }
+    arv_buffer_set_timestamp(buffer, static_cast<guint64>(camera->deviceTimeNs(stamp)));
     const auto image = camera->renderer_.render(stamp);
     std::memcpy(data, image->data.data(), std::min(size, image->data.size()));
     ++camera->frames_;

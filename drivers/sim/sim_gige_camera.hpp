@@ -11,7 +11,8 @@
 // rig file that triggers on Line0 the simulator serves a GenICam file with the TriggerSource
 // entries renumbered (sim_camera_genicam.hpp) and fires the fake's software trigger itself on a
 // simulated trigger line: rising edges at the rig's rate, phase-locked to rig time (at 10 Hz at
-// .000, .100, ... of each second), or the sync service's fake GPIO line where there is one. The driver sees the features it sees on the real camera.
+// .000, .100, ... of each second), or the sync service's fake GPIO line where there is one.
+// The driver sees the features it sees on the real camera.
 #pragma once
 
 #include <arv.h>

@@ -44,18 +44,19 @@ with_edge=$(( $(field right) + $(field flagged_wrong) ))
 check "frames with an edge on record got it: $(field right) of $with_edge ($(field flagged_wrong) flagged, $(field flagged_lost_edge) flagged for a lost edge)" \
     holds "$(field right) >= 0.95 * $with_edge && $with_edge >= ($duration - 4) * 10 * 0.9"
 
-clock=$(node "$src/tests/interop/clock_truth.mjs" "$log" lidar/avia "$avia_on" 50 3)
-echo "the LiDAR's clock model against its simulated clock: $clock"
-check "the LiDAR clock's offset is within 100 us of the truth ($(json 'j.offset_error_us' <<<"$clock") us)" \
-    holds "Math.abs($(json 'j.offset_error_us' <<<"$clock")) <= 100"
-check "the LiDAR clock's drift is within 1 ppm of the truth ($(json 'j.drift_error_ppm' <<<"$clock") ppm)" \
-    holds "Math.abs($(json 'j.drift_error_ppm' <<<"$clock")) <= 1"
+# One device clock's model against its simulated clock: within 100 us and 1 ppm.
+# Usage: check_clock WHO CLOCK POWER_ON_NS DRIFT_PPM OFFSET_MS
+check_clock() {
+    local who=$1 clock
+    clock=$(node "$src/tests/interop/clock_truth.mjs" "$log" "$2" "$3" "$4" "$5")
+    echo "the $who's clock model against its simulated clock: $clock"
+    check "the $who clock's offset is within 100 us of the truth ($(json 'j.offset_error_us' <<<"$clock") us)" \
+        holds "Math.abs($(json 'j.offset_error_us' <<<"$clock")) <= 100"
+    check "the $who clock's drift is within 1 ppm of the truth ($(json 'j.drift_error_ppm' <<<"$clock") ppm)" \
+        holds "Math.abs($(json 'j.drift_error_ppm' <<<"$clock")) <= 1"
+}
+check_clock LiDAR lidar/avia "$avia_on" 50 3
 # The camera's model is fed by its timestamp latch, not by the frames' arrival (which carries
 # the exposure, render and transfer); the trigger edges still give the frames their stamps.
-clock=$(node "$src/tests/interop/clock_truth.mjs" "$log" camera/camera "$camera_on" -50 -3)
-echo "the camera's clock model against its simulated clock: $clock"
-check "the camera clock's offset is within 100 us of the truth ($(json 'j.offset_error_us' <<<"$clock") us)" \
-    holds "Math.abs($(json 'j.offset_error_us' <<<"$clock")) <= 100"
-check "the camera clock's drift is within 1 ppm of the truth ($(json 'j.drift_error_ppm' <<<"$clock") ppm)" \
-    holds "Math.abs($(json 'j.drift_error_ppm' <<<"$clock")) <= 1"
+check_clock camera camera/camera "$camera_on" -50 -3
 finish
