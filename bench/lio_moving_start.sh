@@ -1,42 +1,18 @@
 #!/usr/bin/env bash
-# The LIO started on a rig in motion (issue 11, point 2): on 60 s handheld walks (room,
-# corridor, courtyard; made here as tests/integration/lio_sessions.sh makes them, or reused from
-# WORKDIR) the LIO joins the log at 10 moments drawn by a seeded random draw (livgm lio --from),
-# without the still start; the issue's bar is an ATE under 10 cm for every run. Prints each
-# start time, whether the LIO saw a still moment, the ATE, and the runs over the bar.
-# Not yet in the test command: seed 1 passes 30 of 30, seeds 2 and 3 29 of 30 (see the README).
-# Usage: bench/lio_moving_start.sh BUILD WORKDIR [SEED]
+# The moving-start test (tests/integration/lio_moving_start.sh) over several seeds of its draw
+# of start times: 30 starts a seed (room, corridor, courtyard). Prints every run and, at the
+# end, the runs over the 10 cm bar.
+# Usage: bench/lio_moving_start.sh BUILD WORKDIR [SEEDS...]   (default seeds 1-9)
 set -uo pipefail
-livgm=$1/apps/livgm work=$2 seed=${3:-1}
+build=$1 work=$2
+shift 2
+seeds=("$@")
+[[ ${#seeds[@]} -gt 0 ]] || seeds=(1 2 3 4 5 6 7 8 9)
 src=$(cd "$(dirname "$0")/.." && pwd)
-source "$src/tests/integration/check_lib.sh"
-mkdir -p "$work/moving"
-walk_seed=31  # the seeds of lio_sessions.sh: room 31, courtyard 32, corridor 33
-for scene in room courtyard corridor; do
-    [[ -f $work/$scene.session ]] || "$livgm" sim world --scene "$scene" --rig "$src/hw/rigs/sim_lidar_imu.yaml" \
-        --trajectory handheld_walk --duration 60s --seed $walk_seed --out "$work/$scene" 2>/dev/null | tail -1 >"$work/$scene.session"
-    walk_seed=$((walk_seed + 1))
+log=$(mktemp)
+for seed in "${seeds[@]}"; do
+    "$src/tests/integration/lio_moving_start.sh" "$build" "$work" "$seed" | tee -a "$log"
 done
-# Ten start times in [3, 48] s, from a 31-bit LCG seeded with SEED (reproducible anywhere).
-starts=$(node -e '
-  let x = Number(process.argv[1]) >>> 0; const out = [];
-  for (let i = 0; i < 10; ++i) { x = (1103515245 * x + 12345) % 2147483648; out.push((3 + 45 * x / 2147483648).toFixed(2)); }
-  console.log(out.join(" "));' "$seed")
-echo "start times (seed $seed): $starts"
-for scene in room corridor courtyard; do
-    session=$(cat "$work/$scene.session")
-    worst=0
-    for t in $starts; do
-        out="$work/moving/$scene-$t"
-        "$livgm" lio "$session" --from "${t}s" --out "$out" >/dev/null 2>"$out.err"
-        rc=$?
-        ate=$("$livgm" eval traj --gt "$session/gt/trajectory.tum" --est "$out/trajectory.tum" --json 2>/dev/null | json 'j.ate_rmse_m')
-        moving=$(json 'j.warnings.moving_start' <"$out/lio_stats.json" 2>/dev/null)
-        echo "$scene: LIO joined at $t s (moving start: $moving): ATE ${ate:-none} m"
-        check "$scene from $t s: livgm lio exits 0 and ends with an ATE under 10 cm (${ate:-none} m)" \
-            holds "$rc === 0 && ${ate:-1e9} < 0.10"
-        worst=$(node -e "console.log(Math.max($worst, ${ate:-1e9}))")
-    done
-    echo "$scene: worst ATE $worst m over the 10 starts"
-done
-finish
+echo "seeds ${seeds[*]}: $(grep -c 'LIO joined' "$log") runs, over 10 cm: $(grep -c '^FAIL' "$log")"
+grep '^FAIL' "$log"
+rm -f "$log"

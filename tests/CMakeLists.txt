@@ -83,6 +83,11 @@ add_test(NAME lio_accuracy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_accuracy.sh $<TARGET_FILE:livgm>
             ${CMAKE_CURRENT_BINARY_DIR}/work/lio)
 set_tests_properties(lio_accuracy PROPERTIES FIXTURES_REQUIRED lio_sessions)
+# Issue 11, point 2: the LIO joins each 60 s walk at 10 moments of a seeded draw, never still.
+add_test(NAME lio_moving_start
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_moving_start.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/work/lio 2)
+set_tests_properties(lio_moving_start PROPERTIES FIXTURES_REQUIRED lio_sessions)
 # The camera driver over GigE Vision to Aravis's fake camera during a recording, the fake killed
 # and restarted in the middle (issue 13, points 4 and 7).
 add_test(NAME record_gige_camera

@@ -127,11 +127,9 @@ bool LidarInertialOdometry::startFromMotion() {
     const int64_t firstImu = imu_.front().stampNs, lastImu = imu_.back().stampNs;
     const Eigen::Matrix3d rIl = config_.imuFromLidar.linear();
     std::vector<BootstrapScan> scans;
-    size_t covered = 0;  // waiting scans that end within the IMU's wait
     size_t beforeImu = 0;
     for (const auto& waiting : scans_) {
         if (waiting.endNs > lastImu) break;
-        ++covered;
         const int64_t start = waiting.scan.header.stamp.nanoseconds();
         if (start < firstImu) {
             ++beforeImu;
@@ -151,6 +149,7 @@ bool LidarInertialOdometry::startFromMotion() {
     BootstrapConfig bootstrap;
     bootstrap.map = config_.map;
     bootstrap.downsampleM = config_.downsampleM;
+    bootstrap.minConditioning = config_.degenerateBelow;
     const double gravityNorm = config_.gravityMS2;
     const BootstrapResult result = bootstrapFromMotion(
         std::vector<ImuSample>(imu_.begin(), imu_.end()), scans, gravityNorm, bootstrap);
@@ -178,7 +177,14 @@ bool LidarInertialOdometry::startFromMotion() {
     gravityCov.row(2).setZero();
     gravityCov.col(2).setZero();
     p.block<3, 3>(15, 15) = gravityCov + 1e-4 * Eigen::Matrix3d::Identity();
-    filter_.emplace(x, p, config_.imu);
+    // Velocity, gravity and the accelerometer's bias come from a second or two of walking, and
+    // what they get wrong the IMU would carry on: until the scans have settled them, its
+    // specific force is trusted less, so that the scans correct the motion.
+    ImuNoise settling = config_.imu;
+    settling.accelSigma = config_.movingStartAccelSigma;
+    filter_.emplace(x, p, settling);
+    settledAtNs_ =
+        result.poses.back().stampNs + static_cast<int64_t>(config_.movingStartSettleSeconds * 1e9);
     startedStill_ = false;
     warnings_.movingStart = true;
     warnings_.startedFromScans = true;
@@ -205,7 +211,10 @@ bool LidarInertialOdometry::startFromMotion() {
     filterTimeNs_ = result.poses.back().stampNs;
     // The propagation starts from the sample at or just before the filter's time.
     while (imu_.size() > 1 && imu_[1].stampNs <= filterTimeNs_) imu_.pop_front();
-    scans_.erase(scans_.begin(), scans_.begin() + static_cast<std::ptrdiff_t>(covered));
+    // The start may have ended early (before a scan that leaves a direction open): the scans
+    // after it are the filter's.
+    scans_.erase(scans_.begin(),
+                 scans_.begin() + static_cast<std::ptrdiff_t>(beforeImu + result.poses.size()));
     return true;
 }
 
@@ -339,6 +348,10 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
     const auto started = std::chrono::steady_clock::now();
     ScanStats stats;
     const int64_t start = scan.header.stamp.nanoseconds();
+    if (settledAtNs_ && endNs > settledAtNs_) {
+        filter_->setNoise(config_.imu);
+        settledAtNs_ = 0;
+    }
     const auto poses = propagateTo(endNs);
     const NavState& end = filter_->state();
     const Eigen::Matrix3d velocityCovImu =

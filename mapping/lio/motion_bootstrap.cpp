@@ -179,6 +179,7 @@ Registration registerScans(const std::vector<BootstrapScan>& scans, const GyroTr
             pose.position = registration.state().position;
             pose.positionCov = registration.covariance().block<3, 3>(3, 3);
             pose.pointsUsed = result.constraints;
+            pose.positionConditioning = result.positionConditioning;
             if (result.constraints < config.minMatchedPoints) {
                 out.why = "scan " + std::to_string(k) + " of the start matched only " +
                           std::to_string(result.constraints) + " points to the scans before it";
@@ -261,9 +262,10 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
         return out;
     }
     const GyroTrack gyro(imu);
+    std::vector<BootstrapScan> used = scans;
     std::vector<Preintegrated> motion;
-    for (size_t k = 0; k + 1 < scans.size(); ++k) {
-        motion.push_back(preintegrate(imu, scans[k].endNs, scans[k + 1].endNs));
+    for (size_t k = 0; k + 1 < used.size(); ++k) {
+        motion.push_back(preintegrate(imu, used[k].endNs, used[k + 1].endNs));
     }
     Registration registration;
     std::optional<MotionSolution> solution;
@@ -271,10 +273,28 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
     // pose from the IMU with the solved velocities and gravity, which holds the registration
     // where a sparse early map would let it slip, and undistorts with the solved velocity.
     for (int pass = 0; pass < 3; ++pass) {
-        registration = registerScans(scans, gyro, motion, solution ? &*solution : nullptr, config);
+        registration = registerScans(used, gyro, motion, solution ? &*solution : nullptr, config);
         if (!registration.why.empty()) {
             out.why = registration.why;
             return out;
+        }
+        if (pass == 0) {
+            // A scan that leaves a direction open (a blank wall ahead) places itself where the
+            // guessed motion puts it, and the motion solved from such poses is as wrong as the
+            // guess: the start ends before the first of them, and the filter, whose IMU carries
+            // that direction, takes the rest.
+            size_t k = config.minScans;
+            while (k < used.size() &&
+                   registration.poses[k].positionConditioning >= config.minConditioning) {
+                ++k;
+            }
+            if (k < used.size()) {
+                // A scan registers to those before it only: the first k poses stand as they are.
+                used.resize(k);
+                motion.resize(k - 1);
+                registration.poses.resize(k);
+                registration.points.resize(k);
+            }
         }
         const MotionSolution free = solveMotion(registration.poses, motion, std::nullopt);
         out.gravityFound = free.gravity.norm();
@@ -294,7 +314,7 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
     const Eigen::Matrix3d align =
         Eigen::Quaterniond::FromTwoVectors(-solution->gravity, Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
-    for (size_t k = 0; k < scans.size(); ++k) {
+    for (size_t k = 0; k < used.size(); ++k) {
         BootstrapPose pose = registration.poses[k];
         pose.rotation = align * pose.rotation;
         pose.position = align * pose.position;

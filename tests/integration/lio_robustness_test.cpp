@@ -137,8 +137,8 @@ LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double
 
 // Issue 11, point 2. Started mid-stride the rig is never still: after the 2 s wait the first
 // scans, registered to each other, give the velocity and gravity. The start is close (its
-// first 3 s: 4.6 cm, most of it one 10 cm slip of the registrations 0.7 s into the wait) and
-// the rest follows (2.3 cm); the 30-start test of the issue is bench/lio_moving_start.sh.
+// first 3 s: 0.4 cm) and the rest follows (1.2 cm); the 30-start test of the issue is
+// lio_moving_start.sh.
 TEST(LioStart, ARigThatIsNeverStillStartsFromItsFirstScans) {
     const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
     ASSERT_TRUE(gt.isOk());
@@ -159,6 +159,23 @@ TEST(LioStart, ARigThatIsNeverStillStartsFromItsFirstScans) {
                 errors->ateRmseM);
     EXPECT_LT(startErrors->ateRmseM, 0.06);
     EXPECT_LT(errors->ateRmseM, 0.10);
+    EXPECT_LT(largestStep(lio.trajectory()), 0.4);
+}
+
+// Joined at 27.4 s, the wait's last second faces the bare west wall from 1-2 m: those scans
+// leave the position along the wall open, and a start that solved its motion from them began
+// 70 cm off (ATE 13 cm). The start ends before the first such scan; the filter, whose IMU
+// carries that direction, takes the rest (2.1 cm).
+TEST(LioStart, AStartThatWalksIntoABlankWallEndsBeforeIt) {
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
+    const auto lio = runFrom(readMessages(), 27.37);
+    EXPECT_TRUE(lio.warnings().startedFromScans) << lio.warnings().bootstrapFailure;
+    const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+    ASSERT_TRUE(errors.isOk()) << errors.status().message();
+    std::printf("from 27.37 s: ATE %.4f m over %zu poses\n", errors->ateRmseM, errors->matched);
+    EXPECT_GT(errors->matched, 300u);
+    EXPECT_LT(errors->ateRmseM, 0.05);
     EXPECT_LT(largestStep(lio.trajectory()), 0.4);
 }
 

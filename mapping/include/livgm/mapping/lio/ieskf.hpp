@@ -71,6 +71,7 @@ class Ieskf {
     template <typename MatchFn>
     UpdateResult update(MatchFn&& match, int maxIterations);
 
+    void setNoise(const ImuNoise& noise) { noise_ = noise; }
     const NavState& state() const { return x_; }
     const StateCov& covariance() const { return P_; }
 

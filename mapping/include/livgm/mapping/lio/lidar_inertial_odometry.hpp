@@ -44,6 +44,11 @@ struct LioConfig {
     // it (a 2 s walk's came out 1 % high), so the local value is given (9.78 at the equator to
     // 9.83 at the poles; the filter refines it a little).
     double gravityMS2 = 9.81;
+    // After a start from motion the accelerometer noise is taken as this (m/s^2/sqrt(Hz)) for
+    // this long. Of the room walk's 90 moving starts of bench/lio_moving_start.sh (seeds 1-9),
+    // with the IMU's own 2e-3 four ended 12-54 cm off; with 1e-2, one (12.5 cm).
+    double movingStartAccelSigma = 1e-2;
+    double movingStartSettleSeconds = 10;
     double stillGyroRadS = 0.05;  // a sample this far from the window's mean ends the stillness
     double stillAccelMS2 = 0.15;
     double maxImuGapS = 0.05;       // a longer gap between IMU samples is reported
@@ -148,6 +153,7 @@ class LidarInertialOdometry {
     std::vector<Eigen::Vector3f> keptPoints_;
     std::unordered_set<Eigen::Vector3i, VoxelKeyHash> keptCells_;
     bool startedStill_ = false;
+    int64_t settledAtNs_ = 0;  // after a moving start: when the IMU's own noise applies again
     size_t stillFrom_ = 0;      // in imu_, before the filter starts: the current still run
     int64_t stillStartNs_ = 0;  // of the run the filter started from
     Trajectory trajectory_;

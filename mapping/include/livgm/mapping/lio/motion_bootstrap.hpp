@@ -42,6 +42,9 @@ struct BootstrapConfig {
     // and the registrations (or the IMU) are not to be trusted.
     double gravityTolerance = 0.05;
     size_t minMatchedPoints = 50;  // a registration with fewer is not a pose
+    // A registration whose position conditioning (UpdateResult) is under this leaves a
+    // direction open; once the start has minScans, it ends before such a scan.
+    double minConditioning = 0.02;
 };
 
 struct BootstrapPose {
@@ -52,13 +55,15 @@ struct BootstrapPose {
     // corridor's axis), the prior's guess stays and this says so.
     Eigen::Matrix3d positionCov = Eigen::Matrix3d::Zero();
     size_t pointsIn = 0, pointsUsed = 0;
+    double positionConditioning = 0;
 };
 
 struct BootstrapResult {
     bool ok = false;
     std::string why;  // when not ok: what failed, for the log
     // In a world whose z is up (gravity (0, 0, -|g|)) and whose origin is the first scan's
-    // pose; one pose per scan, then the last scan's velocity and the gravity the system found.
+    // pose; one pose per scan used (the first ones: the start stops before a scan that leaves a
+    // direction open, see minConditioning), then the last one's velocity and the gravity found.
     std::vector<BootstrapPose> poses;
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     Eigen::Matrix3d velocityCov = Eigen::Matrix3d::Zero();  // of the solution, in the world
