@@ -51,6 +51,7 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("moving_start", w.movingStart)
         .field("started_from_scans", w.startedFromScans)
         .field("bootstrap_failure", w.bootstrapFailure)
+        .field("start_retries", w.startRetries)
         .endObject();
     j.key("memory").beginArray();
     for (const auto& m : memory) {
@@ -128,6 +129,12 @@ core::Status writeLioOutputs(const std::string& dir, const mapping::LidarInertia
             "lio: the rig was moving at the start (not still within {:.1f} s): its speed and "
             "tilt came from the first scans registered to each other",
             lio.config().maxWaitForStillSeconds);
+        if (w.startRetries) {
+            spdlog::info(
+                "lio: the start waited {:.1f} s more for scans that fix every direction "
+                "(the last that did not: {})",
+                w.startRetries * lio.config().movingStartRetrySeconds, w.bootstrapFailure);
+        }
     } else if (w.movingStart) {
         spdlog::warn(
             "lio: the rig was not still at the start (none of the first {:.1f} s) and its first "

@@ -47,6 +47,7 @@ void LidarInertialOdometry::addImu(const core::Imu& imu) {
     }
     if (haveImu_ && (s.stampNs - lastImu_.stampNs) * 1e-9 > config_.maxImuGapS) ++warnings_.imuGaps;
     imu_.push_back(s);
+    if (!haveImu_) firstImuNs_ = s.stampNs;
     lastImu_ = s;
     haveImu_ = true;
     if (!filter_) initialise();
@@ -116,9 +117,30 @@ void LidarInertialOdometry::initialise() {
     }
     if (seconds(0, newest) >= config_.maxWaitForStillSeconds) {
         if (startFromMotion()) return;
+        // The scans gave no start (a blank wall ahead, too few of them): the window moves on
+        // and the next try comes with the scans of the next moments, until the rig has waited
+        // maxWaitForMotionStartSeconds.
+        if ((imu_[newest].stampNs - firstImuNs_) * 1e-9 < config_.maxWaitForMotionStartSeconds) {
+            moveStartWindow(config_.movingStartRetrySeconds);
+            ++warnings_.startRetries;
+            return;
+        }
         // A rig in motion whose scans gave no start: every sample of the wait, so that the
         // gait's accelerations (a step is about half a second, the sway twice that) average out.
         startFilter(0, newest, false);
+    }
+}
+
+void LidarInertialOdometry::moveStartWindow(double seconds) {
+    const int64_t keepFrom = imu_.front().stampNs + static_cast<int64_t>(seconds * 1e9);
+    size_t drop = 0;
+    while (drop + 1 < imu_.size() && imu_[drop].stampNs < keepFrom) ++drop;
+    imu_.erase(imu_.begin(), imu_.begin() + static_cast<std::ptrdiff_t>(drop));
+    stillFrom_ = stillFrom_ > drop ? stillFrom_ - drop : 0;
+    while (!scans_.empty() &&
+           scans_.front().scan.header.stamp.nanoseconds() < imu_.front().stampNs) {
+        scans_.pop_front();
+        ++warnings_.scansWithoutImu;
     }
 }
 
@@ -211,8 +233,6 @@ bool LidarInertialOdometry::startFromMotion() {
     filterTimeNs_ = result.poses.back().stampNs;
     // The propagation starts from the sample at or just before the filter's time.
     while (imu_.size() > 1 && imu_[1].stampNs <= filterTimeNs_) imu_.pop_front();
-    // The start may have ended early (before a scan that leaves a direction open): the scans
-    // after it are the filter's.
     scans_.erase(scans_.begin(),
                  scans_.begin() + static_cast<std::ptrdiff_t>(beforeImu + result.poses.size()));
     return true;

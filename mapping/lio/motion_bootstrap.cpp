@@ -262,10 +262,9 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
         return out;
     }
     const GyroTrack gyro(imu);
-    std::vector<BootstrapScan> used = scans;
     std::vector<Preintegrated> motion;
-    for (size_t k = 0; k + 1 < used.size(); ++k) {
-        motion.push_back(preintegrate(imu, used[k].endNs, used[k + 1].endNs));
+    for (size_t k = 0; k + 1 < scans.size(); ++k) {
+        motion.push_back(preintegrate(imu, scans[k].endNs, scans[k + 1].endNs));
     }
     Registration registration;
     std::optional<MotionSolution> solution;
@@ -273,27 +272,23 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
     // pose from the IMU with the solved velocities and gravity, which holds the registration
     // where a sparse early map would let it slip, and undistorts with the solved velocity.
     for (int pass = 0; pass < 3; ++pass) {
-        registration = registerScans(used, gyro, motion, solution ? &*solution : nullptr, config);
+        registration = registerScans(scans, gyro, motion, solution ? &*solution : nullptr, config);
         if (!registration.why.empty()) {
             out.why = registration.why;
             return out;
         }
         if (pass == 0) {
             // A scan that leaves a direction open (a blank wall ahead) places itself where the
-            // guessed motion puts it, and the motion solved from such poses is as wrong as the
-            // guess: the start ends before the first of them, and the filter, whose IMU carries
-            // that direction, takes the rest.
-            size_t k = config.minScans;
-            while (k < used.size() &&
-                   registration.poses[k].positionConditioning >= config.minConditioning) {
-                ++k;
-            }
-            if (k < used.size()) {
-                // A scan registers to those before it only: the first k poses stand as they are.
-                used.resize(k);
-                motion.resize(k - 1);
-                registration.poses.resize(k);
-                registration.points.resize(k);
+            // guessed motion puts it, and a motion solved from such poses is as wrong as the
+            // guess; a start that ends just before one leaves the filter to meet it unsettled.
+            // So there is no start here: the LIO tries again with the window moved on.
+            for (size_t k = 1; k < registration.poses.size(); ++k) {
+                const double conditioning = registration.poses[k].positionConditioning;
+                if (conditioning < config.minConditioning) {
+                    out.why = "scan " + std::to_string(k) + " of the start leaves a direction " +
+                              "open (position conditioning " + std::to_string(conditioning) + ")";
+                    return out;
+                }
             }
         }
         const MotionSolution free = solveMotion(registration.poses, motion, std::nullopt);
@@ -314,7 +309,7 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
     const Eigen::Matrix3d align =
         Eigen::Quaterniond::FromTwoVectors(-solution->gravity, Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
-    for (size_t k = 0; k < used.size(); ++k) {
+    for (size_t k = 0; k < scans.size(); ++k) {
         BootstrapPose pose = registration.poses[k];
         pose.rotation = align * pose.rotation;
         pose.position = align * pose.position;

@@ -4,7 +4,7 @@
 # the LIO joins the log at 10 moments drawn by a seeded random draw (livgm lio --from), without
 # the still start; every run must end with an ATE under 10 cm. Prints each start time, whether
 # the LIO saw a still moment, the ATE, and the runs over the bar. The test command runs seed 2
-# (the draw that had a 54 cm run before the start learnt to stop short of a blank wall);
+# (the draw that had a 54 cm run before the start learnt to wait out a blank wall);
 # bench/lio_moving_start.sh runs more seeds.
 # Usage: lio_moving_start.sh BUILD WORKDIR [SEED | sweep]
 set -uo pipefail
@@ -38,7 +38,11 @@ for scene in room corridor courtyard; do
         rc=$?
         ate=$("$livgm" eval traj --gt "$session/gt/trajectory.tum" --est "$out/trajectory.tum" --json 2>/dev/null | json 'j.ate_rmse_m')
         moving=$(json 'j.warnings.moving_start' <"$out/lio_stats.json" 2>/dev/null)
-        echo "$scene: LIO joined at $t s (moving start: $moving): ATE ${ate:-none} m"
+        retries=$(json 'j.warnings.start_retries' <"$out/lio_stats.json" 2>/dev/null)
+        # When the LIO gave its first pose: a start waits while its scans leave a direction open.
+        first=$(node -e 'const f = require("fs"); const t = (p) => Number(f.readFileSync(p, "utf8").split("\n").find((l) => /^[0-9]/.test(l)).split(" ")[0]);
+          console.log((t(process.argv[1]) - t(process.argv[2])).toFixed(2))' "$out/trajectory.tum" "$session/gt/trajectory.tum" 2>/dev/null)
+        echo "$scene: LIO joined at $t s (moving start: $moving), first pose at ${first:-none} s after ${retries:-?} retries: ATE ${ate:-none} m"
         check "$scene from $t s: livgm lio exits 0 and ends with an ATE under 10 cm (${ate:-none} m)" \
             holds "$rc === 0 && ${ate:-1e9} < 0.10"
         worst=$(node -e "console.log(Math.max($worst, ${ate:-1e9}))")

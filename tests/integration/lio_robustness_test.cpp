@@ -164,25 +164,53 @@ TEST(LioStart, ARigThatIsNeverStillStartsFromItsFirstScans) {
 
 // Joined at 27.4 s, the wait's last second faces the bare west wall from 1-2 m: those scans
 // leave the position along the wall open, and a start that solved its motion from them began
-// 70 cm off (ATE 13 cm). The start ends before the first such scan; the filter, whose IMU
-// carries that direction, takes the rest (2.1 cm).
-TEST(LioStart, AStartThatWalksIntoABlankWallEndsBeforeIt) {
+// 70 cm off (ATE 13 cm). Joined at 44.2 s, the wait gives a second of good scans and then the
+// same wall; a start from that second alone met the wall unsettled (12.6 cm). Either way the
+// start now waits, its window moving on, until every scan of it fixes every direction.
+TEST(LioStart, AStartWaitsUntilItsScansFixEveryDirection) {
     const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
     ASSERT_TRUE(gt.isOk());
-    const auto lio = runFrom(readMessages(), 27.37);
-    EXPECT_TRUE(lio.warnings().startedFromScans) << lio.warnings().bootstrapFailure;
-    const auto errors = compareTrajectories(gt.value(), lio.trajectory());
-    ASSERT_TRUE(errors.isOk()) << errors.status().message();
-    std::printf("from 27.37 s: ATE %.4f m over %zu poses\n", errors->ateRmseM, errors->matched);
-    EXPECT_GT(errors->matched, 300u);
-    EXPECT_LT(errors->ateRmseM, 0.05);
-    EXPECT_LT(largestStep(lio.trajectory()), 0.4);
+    const auto messages = readMessages();
+    for (const double from : {27.37, 44.19}) {
+        const auto lio = runFrom(messages, from);
+        EXPECT_TRUE(lio.warnings().startedFromScans) << lio.warnings().bootstrapFailure;
+        EXPECT_GT(lio.warnings().startRetries, 0u) << "from " << from << " s";
+        EXPECT_NE(lio.warnings().bootstrapFailure.find("leaves a direction open"),
+                  std::string::npos)
+            << lio.warnings().bootstrapFailure;
+        const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+        ASSERT_TRUE(errors.isOk()) << errors.status().message();
+        std::printf("from %.2f s: %lu retries, first pose %.2f s, ATE %.4f m\n", from,
+                    static_cast<unsigned long>(lio.warnings().startRetries),
+                    (lio.trajectory().front().stampNs - gt->front().stampNs) * 1e-9,
+                    errors->ateRmseM);
+        EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
+        EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+    }
 }
 
-// Without scans in the wait there is nothing to register: the LIO starts from the IMU alone,
-// says why, and keeps going.
-TEST(LioStart, AMovingStartWithoutScansFallsBackToTheImuAndSaysWhy) {
+// Without scans in the wait there is nothing to register: the start moves on with the stream
+// and starts from the first scans that come (here 2.5 s after the IMU), saying how long it
+// waited and why.
+TEST(LioStart, AMovingStartWithoutScansWaitsForThemAndSaysWhy) {
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
     const auto lio = runFrom(readMessages(), 5.0, 2.5);
+    EXPECT_TRUE(lio.warnings().movingStart);
+    EXPECT_TRUE(lio.warnings().startedFromScans) << lio.warnings().bootstrapFailure;
+    EXPECT_GT(lio.warnings().startRetries, 0u);
+    EXPECT_NE(lio.warnings().bootstrapFailure.find("scans to start from"), std::string::npos)
+        << lio.warnings().bootstrapFailure;
+    const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+    ASSERT_TRUE(errors.isOk()) << errors.status().message();
+    EXPECT_GT(errors->matched, 400u);
+    EXPECT_LT(errors->ateRmseM, 0.05);
+}
+
+// Scans missing for longer than the LIO waits for a start from them (10 s): the IMU alone starts
+// it, and the warnings say why.
+TEST(LioStart, AMovingStartWithoutScansForTooLongFallsBackToTheImu) {
+    const auto lio = runFrom(readMessages(), 5.0, 11.0);
     EXPECT_TRUE(lio.warnings().movingStart);
     EXPECT_FALSE(lio.warnings().startedFromScans);
     EXPECT_NE(lio.warnings().bootstrapFailure.find("scans to start from"), std::string::npos)

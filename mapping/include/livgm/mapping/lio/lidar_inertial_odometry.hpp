@@ -40,13 +40,19 @@ struct LioConfig {
     double initSeconds = 0.5;
     double minStillSeconds = 0.1;
     double maxWaitForStillSeconds = 2.0;
+    // Where the scans of that wait give no start (motion_bootstrap.hpp: a blank wall ahead, too
+    // few matched points), the wait moves on by movingStartRetrySeconds and tries again, up to
+    // this long after the first IMU sample; then the IMU alone starts it.
+    double maxWaitForMotionStartSeconds = 10.0;
+    double movingStartRetrySeconds = 0.5;
     // Gravity's size where the rig was never still: the mean specific force of a walk is not
     // it (a 2 s walk's came out 1 % high), so the local value is given (9.78 at the equator to
     // 9.83 at the poles; the filter refines it a little).
     double gravityMS2 = 9.81;
     // After a start from motion the accelerometer noise is taken as this (m/s^2/sqrt(Hz)) for
-    // this long. Of the room walk's 90 moving starts of bench/lio_moving_start.sh (seeds 1-9),
-    // with the IMU's own 2e-3 four ended 12-54 cm off; with 1e-2, one (12.5 cm).
+    // this long: the start's velocity, gravity and accelerometer bias come from a short walk,
+    // and the scans must be able to correct them (with the IMU's own 2e-3, 4 of the room walk's
+    // 90 moving starts of bench/lio_moving_start.sh ended 12-54 cm off; with 1e-2, one).
     double movingStartAccelSigma = 1e-2;
     double movingStartSettleSeconds = 10;
     double stillGyroRadS = 0.05;  // a sample this far from the window's mean ends the stillness
@@ -85,7 +91,8 @@ struct LioWarnings {
     // other; false with movingStart, they were guesses from the IMU alone, and
     // bootstrapFailure says why the scans could not give them.
     bool startedFromScans = false;
-    std::string bootstrapFailure;
+    std::string bootstrapFailure;  // the last: a later try may have started it
+    uint64_t startRetries = 0;     // times the start's window moved on (movingStartRetrySeconds)
 };
 
 class LidarInertialOdometry {
@@ -122,6 +129,8 @@ class LidarInertialOdometry {
     void startFilter(size_t first, size_t last, bool still);
     // A moving start from the scans of the IMU's wait; false where they do not give one.
     bool startFromMotion();
+    // Drops the wait's first `seconds` of IMU samples and the scans that begin before the rest.
+    void moveStartWindow(double seconds);
     void processScan(const core::PointCloud& scan, int64_t endNs);
     void insertAtInitialPose(const core::PointCloud& scan);
     // The point, if it is finite (else counted) and beyond the blind distance.
@@ -153,7 +162,8 @@ class LidarInertialOdometry {
     std::vector<Eigen::Vector3f> keptPoints_;
     std::unordered_set<Eigen::Vector3i, VoxelKeyHash> keptCells_;
     bool startedStill_ = false;
-    int64_t settledAtNs_ = 0;  // after a moving start: when the IMU's own noise applies again
+    int64_t firstImuNs_ = 0;
+    int64_t settledAtNs_ = 0;   // after a moving start: when the IMU's own noise applies again
     size_t stillFrom_ = 0;      // in imu_, before the filter starts: the current still run
     int64_t stillStartNs_ = 0;  // of the run the filter started from
     Trajectory trajectory_;

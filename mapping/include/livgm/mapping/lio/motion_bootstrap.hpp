@@ -37,13 +37,14 @@ struct BootstrapConfig {
     VoxelMapConfig map;
     double downsampleM = 0.2;  // one point per cell enters a registration
     int maxIterations = 10;    // of each registration: its prior is looser than the LIO's
-    size_t minScans = 5;
+    // A second and a half of scans: fewer give too short a walk for gravity and velocity to part.
+    size_t minScans = 15;
     // The system's gravity must come out near the accelerometer's: further than this fraction
     // and the registrations (or the IMU) are not to be trusted.
     double gravityTolerance = 0.05;
     size_t minMatchedPoints = 50;  // a registration with fewer is not a pose
     // A registration whose position conditioning (UpdateResult) is under this leaves a
-    // direction open; once the start has minScans, it ends before such a scan.
+    // direction open: a start with such a scan fails (its motion would be a guess there).
     double minConditioning = 0.02;
 };
 
@@ -62,8 +63,7 @@ struct BootstrapResult {
     bool ok = false;
     std::string why;  // when not ok: what failed, for the log
     // In a world whose z is up (gravity (0, 0, -|g|)) and whose origin is the first scan's
-    // pose; one pose per scan used (the first ones: the start stops before a scan that leaves a
-    // direction open, see minConditioning), then the last one's velocity and the gravity found.
+    // pose; one pose per scan, then the last scan's velocity and the gravity the system found.
     std::vector<BootstrapPose> poses;
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
     Eigen::Matrix3d velocityCov = Eigen::Matrix3d::Zero();  // of the solution, in the world
