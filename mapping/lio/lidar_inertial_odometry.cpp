@@ -149,9 +149,11 @@ bool LidarInertialOdometry::startFromMotion() {
     const int64_t firstImu = imu_.front().stampNs, lastImu = imu_.back().stampNs;
     const Eigen::Matrix3d rIl = config_.imuFromLidar.linear();
     std::vector<BootstrapScan> scans;
+    size_t covered = 0;  // waiting scans that end within the IMU's wait
     size_t beforeImu = 0;
     for (const auto& waiting : scans_) {
         if (waiting.endNs > lastImu) break;
+        ++covered;
         const int64_t start = waiting.scan.header.stamp.nanoseconds();
         if (start < firstImu) {
             ++beforeImu;
@@ -233,8 +235,7 @@ bool LidarInertialOdometry::startFromMotion() {
     filterTimeNs_ = result.poses.back().stampNs;
     // The propagation starts from the sample at or just before the filter's time.
     while (imu_.size() > 1 && imu_[1].stampNs <= filterTimeNs_) imu_.pop_front();
-    scans_.erase(scans_.begin(),
-                 scans_.begin() + static_cast<std::ptrdiff_t>(beforeImu + result.poses.size()));
+    scans_.erase(scans_.begin(), scans_.begin() + static_cast<std::ptrdiff_t>(covered));
     return true;
 }
 

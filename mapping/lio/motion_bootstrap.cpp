@@ -179,10 +179,20 @@ Registration registerScans(const std::vector<BootstrapScan>& scans, const GyroTr
             pose.position = registration.state().position;
             pose.positionCov = registration.covariance().block<3, 3>(3, 3);
             pose.pointsUsed = result.constraints;
-            pose.positionConditioning = result.positionConditioning;
             if (result.constraints < config.minMatchedPoints) {
                 out.why = "scan " + std::to_string(k) + " of the start matched only " +
                           std::to_string(result.constraints) + " points to the scans before it";
+                return out;
+            }
+            // A scan that leaves a direction open (a blank wall ahead) places itself where the
+            // guessed motion of the first pass puts it, and a motion solved from such poses is
+            // as wrong as the guess; a start that ends just before one leaves the filter to meet
+            // it unsettled. So there is no start here: the LIO tries again with the window
+            // moved on. (Later passes keep the scans the first one accepted.)
+            if (!previousPass && result.positionConditioning < config.minConditioning) {
+                out.why = "scan " + std::to_string(k) + " of the start leaves a direction " +
+                          "open (position conditioning " +
+                          std::to_string(result.positionConditioning) + ")";
                 return out;
             }
         }
@@ -276,20 +286,6 @@ BootstrapResult bootstrapFromMotion(const std::vector<ImuSample>& imu,
         if (!registration.why.empty()) {
             out.why = registration.why;
             return out;
-        }
-        if (pass == 0) {
-            // A scan that leaves a direction open (a blank wall ahead) places itself where the
-            // guessed motion puts it, and a motion solved from such poses is as wrong as the
-            // guess; a start that ends just before one leaves the filter to meet it unsettled.
-            // So there is no start here: the LIO tries again with the window moved on.
-            for (size_t k = 1; k < registration.poses.size(); ++k) {
-                const double conditioning = registration.poses[k].positionConditioning;
-                if (conditioning < config.minConditioning) {
-                    out.why = "scan " + std::to_string(k) + " of the start leaves a direction " +
-                              "open (position conditioning " + std::to_string(conditioning) + ")";
-                    return out;
-                }
-            }
         }
         const MotionSolution free = solveMotion(registration.poses, motion, std::nullopt);
         out.gravityFound = free.gravity.norm();

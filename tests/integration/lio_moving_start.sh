@@ -31,17 +31,16 @@ fi
 echo "start times (seed $seed): $starts"
 for scene in room corridor courtyard; do
     session=$(cat "$work/$scene.session")
+    t0=$(awk '/^[0-9]/ {print $1; exit}' "$session/gt/trajectory.tum")  # the session's start
     worst=0
     for t in $starts; do
         out="$work/moving/$scene-$t"
         "$livgm" lio "$session" --from "${t}s" --out "$out" >/dev/null 2>"$out.err"
         rc=$?
         ate=$("$livgm" eval traj --gt "$session/gt/trajectory.tum" --est "$out/trajectory.tum" --json 2>/dev/null | json 'j.ate_rmse_m')
-        moving=$(json 'j.warnings.moving_start' <"$out/lio_stats.json" 2>/dev/null)
-        retries=$(json 'j.warnings.start_retries' <"$out/lio_stats.json" 2>/dev/null)
-        # When the LIO gave its first pose: a start waits while its scans leave a direction open.
-        first=$(node -e 'const f = require("fs"); const t = (p) => Number(f.readFileSync(p, "utf8").split("\n").find((l) => /^[0-9]/.test(l)).split(" ")[0]);
-          console.log((t(process.argv[1]) - t(process.argv[2])).toFixed(2))' "$out/trajectory.tum" "$session/gt/trajectory.tum" 2>/dev/null)
+        # The first pose: a start waits while its scans leave a direction open.
+        read -r moving retries first < <(json "[j.warnings.moving_start, j.warnings.start_retries,
+            (j.scans[0].stamp_ns / 1e9 - $t0).toFixed(2)].join(' ')" <"$out/lio_stats.json" 2>/dev/null)
         echo "$scene: LIO joined at $t s (moving start: $moving), first pose at ${first:-none} s after ${retries:-?} retries: ATE ${ate:-none} m"
         check "$scene from $t s: livgm lio exits 0 and ends with an ATE under 10 cm (${ate:-none} m)" \
             holds "$rc === 0 && ${ate:-1e9} < 0.10"

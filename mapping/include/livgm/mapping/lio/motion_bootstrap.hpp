@@ -56,7 +56,6 @@ struct BootstrapPose {
     // corridor's axis), the prior's guess stays and this says so.
     Eigen::Matrix3d positionCov = Eigen::Matrix3d::Zero();
     size_t pointsIn = 0, pointsUsed = 0;
-    double positionConditioning = 0;
 };
 
 struct BootstrapResult {
