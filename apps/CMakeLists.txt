@@ -25,6 +25,8 @@ add_executable(livgm
     livgm/demo_command.cpp
     livgm/train_command.cpp
     livgm/train_cases.cpp
+    livgm/train_outputs.cpp
+    livgm/live_map.cpp
     livgm/eval_map_command.cpp
     livgm/sim_render_command.cpp
     livgm/scene_of_session.cpp

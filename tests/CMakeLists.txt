@@ -57,6 +57,11 @@ add_test(NAME sim_rig_chain_and_replay
 # live LIO, which two busy cores beside it spoil (184 trigger edges in 20 s, 16 CAN frames lost,
 # the live LIO 2.2-11.5 cm where it gives 1.4-2.5 alone).
 set_tests_properties(sim_rig_chain_and_replay PROPERTIES RESOURCE_LOCK sim_rig_ports RUN_SERIAL TRUE TIMEOUT 300)
+add_test(NAME live_map
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/live_map.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/live_map)
+# Alone, as the chain test: it records the rig in real time and holds its devices to their rates.
+set_tests_properties(live_map PROPERTIES RESOURCE_LOCK sim_rig_ports RUN_SERIAL TRUE TIMEOUT 240)
 add_test(NAME sim_rig_sync_faults
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sim_rig_faults.sh $<TARGET_FILE:livgm>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/sim_rig_faults)

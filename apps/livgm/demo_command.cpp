@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // livgm demo: the whole chain on the simulated rig, as a user would run it step by step:
-// record the rig walking through a scene (every simulated driver, the live LIO along), map the
-// recording offline, evaluate both trajectories against the ground truth, train the Gaussian
-// map on the camera frames, and write the session report. Each step is this same binary's own subcommand, run as a child process, so
+// record the rig walking through a scene (every simulated driver, the live LIO and the live
+// Gaussian map along), map the recording offline, evaluate both trajectories against the
+// ground truth, train the Gaussian map offline too, and write the session report. Each step is this same binary's own subcommand, run as a child process, so
 // the demo exercises exactly what a user types.
 #include <spawn.h>
 #include <sys/wait.h>
@@ -119,9 +119,9 @@ int demo(const DemoOptions& o) {
         return 2;
     }
     std::cerr << "livgm demo: the simulated rig (" << o.rig << ") walks " << o.scene << " for "
-              << o.duration << ": record with the live LIO, map offline, evaluate, train the Gaussian map, report";
+              << o.duration << ": record with the live LIO and Gaussian map, map offline, evaluate, train offline, report";
     std::string logs;
-    if (int rc = runStep({"record", "--rig", rig, "--duration", o.duration, "--out", o.out, "--lio"},
+    if (int rc = runStep({"record", "--rig", rig, "--duration", o.duration, "--out", o.out, "--lio", "--map"},
                          &logs);
         rc != 0) {
         return rc;
@@ -142,8 +142,9 @@ int demo(const DemoOptions& o) {
         rc != 0) {
         return rc;
     }
-    if (int rc = runStep({"train", session, "--iterations", std::to_string(o.trainIterations),
-                          "--downscale", "2"},
+    // The Gaussian map trained offline on the offline LIO, beside the one trained live.
+    if (int rc = runStep({"train", session, "--out", session + "/map_offline", "--iterations",
+                          std::to_string(o.trainIterations), "--downscale", "2"},
                          &ignored);
         rc != 0) {
         return rc;
@@ -166,13 +167,14 @@ Command addDemoCommand(CLI::App& app) {
         ->capture_default_str();
     app.add_option("--out", o->out, "Folder for the session folder")->capture_default_str();
     app.add_option("--rig", o->rig, "The simulated rig to walk with")->capture_default_str();
-    app.add_option("--train-iterations", o->trainIterations, "Iterations of livgm train on the recording")
+    app.add_option("--train-iterations", o->trainIterations, "Iterations of the offline livgm train on the recording")
         ->check(CLI::Range(0, 100000))
         ->capture_default_str();
     app.footer(
-        "Runs livgm record --lio, livgm lio, livgm eval traj, livgm train and livgm report one "
-        "after the other, printing each command; the session folder holds the log, gt/, map/ "
-        "(the live LIO's, and the Gaussian map), map_offline/ and report.html.");
+        "Runs livgm record --lio --map, livgm lio, livgm eval traj, livgm train and livgm report "
+        "one after the other, printing each command; the session folder holds the log, gt/, map/ "
+        "(the live LIO's and the Gaussian map trained while recording), map_offline/ (the "
+        "offline LIO's and its Gaussian map) and report.html.");
     return [o] { return demo(*o); };
 }
 

@@ -14,7 +14,10 @@ LiveLio::LiveLio(core::Bus& bus, const core::RigDescription& rig)
     thread_ = std::thread([this] {
         pthread_setname_np(pthread_self(), "lio");
         while (!queue_->closedAndEmpty()) {
-            if (auto message = queue_->pop(std::chrono::milliseconds(100))) lio_.consume(*message);
+            if (auto message = queue_->pop(std::chrono::milliseconds(100))) {
+                const std::lock_guard<std::mutex> lock(mutex_);
+                lio_.consume(*message);
+            }
         }
     });
 }
@@ -22,6 +25,15 @@ LiveLio::LiveLio(core::Bus& bus, const core::RigDescription& rig)
 LiveLio::~LiveLio() {
     queue_->close();
     if (thread_.joinable()) thread_.join();
+}
+
+LiveLio::Progress LiveLio::progress() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    Progress p;
+    p.trajectory = lio_.trajectory();
+    p.points.points = lio_.keptPoints();
+    p.points.planeIds = lio_.map().planeIdsAt(p.points.points);
+    return p;
 }
 
 core::Status LiveLio::finish(const std::string& sessionDir) {

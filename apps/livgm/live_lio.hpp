@@ -5,12 +5,14 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
 #include "livgm/core/bus.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
+#include "livgm/mapping/voxelmap/plane_ply.hpp"
 
 namespace livgm::apps {
 
@@ -21,7 +23,16 @@ class LiveLio {
     // After the bus is closed: takes what is left, then writes SESSION/map.
     core::Status finish(const std::string& sessionDir);
 
+    // What the live map (`--map`) trains on, taken between two scans: the trajectory so far,
+    // and the kept points so far (they only grow), each with the id of its plane now.
+    struct Progress {
+        mapping::Trajectory trajectory;
+        mapping::PlanePoints points;
+    };
+    Progress progress() const;
+
   private:
+    mutable std::mutex mutex_;  // the LIO between scans
     std::shared_ptr<core::MessageQueue> queue_;
     mapping::LidarInertialOdometry lio_;
     std::thread thread_;

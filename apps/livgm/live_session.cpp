@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "live_lio.hpp"
+#include "live_map.hpp"
 #include "livgm/core/unit_text.hpp"
 #include "livgm/recorder/service_notifier.hpp"
 #include "livgm/recorder/session.hpp"
@@ -116,6 +117,23 @@ void addLiveSessionOptions(CLI::App& app, LiveSessionOptions& options,
     app.add_flag("--lio", options.lio,
                  "Run the LiDAR-inertial odometry while recording; writes SESSION/map as "
                  "livgm lio does");
+    app.add_flag("--map", options.map,
+                 "With --lio: train the Gaussian map while recording, on the camera's frames posed "
+                 "by the live LIO; writes SESSION/map/gaussians.ply and train_stats.json as "
+                 "livgm train does");
+    app.add_option("--map-budget", options.mapBudget,
+                   "Seconds of training per second of recorded data, at most (the trainer runs at "
+                   "the lowest priority and only falls behind)")
+        ->check(CLI::Range(0.01, 10.0))
+        ->capture_default_str();
+    app.add_option("--map-iterations", options.mapIterations,
+                   "Iterations the live map's schedule (learning rates, densification) is laid "
+                   "out for; training stops there")
+        ->check(CLI::Range(1, 1000000))
+        ->capture_default_str();
+    app.add_option("--map-downscale", options.mapDownscale, "Train on frames this many times smaller")
+        ->check(CLI::Range(1, 16))
+        ->capture_default_str();
 }
 
 std::string loadLiveSession(const LiveSessionOptions& options, const std::string& rigFile,
@@ -159,6 +177,11 @@ std::string loadLiveSession(const LiveSessionOptions& options, const std::string
         return "--split-size: " + options.splitSize + " is smaller than two chunks (" +
                std::to_string(2 * r.mcap.chunkSize / 1'000'000) + " MB); use 0 for no split";
     }
+    if (options.map) {
+        if (!options.lio) return "--map trains on the live LIO's poses and points: add --lio";
+        if (in.rig.lidars.empty()) return "--map needs the LIO, and " + rigFile + " has no LiDAR";
+        if (const std::string why = liveMapUnusable(in.rig); !why.empty()) return "--map: " + why;
+    }
     r.mcap.library = "livgm " LIVGM_VERSION;
     r.metadata = rigMetadata(in.rig, in.rigYaml);
     return "";
@@ -188,6 +211,12 @@ int runLiveSession(const LiveSessionOptions& options, LiveSession& in) {
     recorder.value()->start();
     std::unique_ptr<LiveLio> liveLio;
     if (options.lio && !in.rig.lidars.empty()) liveLio = std::make_unique<LiveLio>(bus, in.rig);
+    std::unique_ptr<LiveMap> liveMap;
+    if (options.map && liveLio) {
+        LiveMapOptions mo;
+        mo.budget = options.mapBudget, mo.iterations = options.mapIterations, mo.downscale = options.mapDownscale;
+        liveMap = std::make_unique<LiveMap>(bus, in.rig, *liveLio, mo);
+    }
     recorder::ServiceNotifier notifier;
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
@@ -224,6 +253,10 @@ int runLiveSession(const LiveSessionOptions& options, LiveSession& in) {
         } else {
             spdlog::info("lio: trajectory and planes in {}/map", dir.value());
         }
+    }
+    if (liveMap) {
+        // As the LIO's: a map that fails leaves the recording as it is.
+        if (auto s = liveMap->finish(dir.value()); !s.isOk()) spdlog::error("map: {}", s.message());
     }
     report.softwareVersion = LIVGM_VERSION;
     report.rigName = in.rig.name;

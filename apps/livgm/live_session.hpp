@@ -31,6 +31,10 @@ struct LiveSessionOptions {
     std::string statusEvery = "10s";
     size_t queueCapacity = 16384;
     bool lio = false;
+    bool map = false;  // train the Gaussian map along (needs lio)
+    double mapBudget = 0.5;
+    int mapIterations = 3000;
+    int mapDownscale = 2;
 };
 
 void addLiveSessionOptions(CLI::App& app, LiveSessionOptions& options,

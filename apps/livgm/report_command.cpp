@@ -156,9 +156,15 @@ int report(const std::string& dir, const std::string& outPath) {
     j.field("t0_ns", t0);
     // Files we read as they are: the page parses them, so a damaged one is reported there.
     j.key("files").beginObject();
-    for (const char* name : {"session.json", "map/lio_stats.json", "map/train_stats.json"}) {
+    // The page names each by its file name; the offline map's (livgm demo trains one into
+    // map_offline/ beside the live one) by its own.
+    for (const auto& [name, key] : std::vector<std::pair<std::string, std::string>>{
+             {"session.json", "session.json"},
+             {"map/lio_stats.json", "lio_stats.json"},
+             {"map/train_stats.json", "train_stats.json"},
+             {"map_offline/train_stats.json", "offline_train_stats.json"}}) {
         const auto text = readText(dir + "/" + name);
-        j.key(fs::path(name).filename().string());
+        j.key(key);
         if (text) j.value(*text);
         else j.null();
     }

@@ -26,6 +26,7 @@
 #include "livgm/sim/world.hpp"
 #include "text_output.hpp"
 #include "train_cases.hpp"
+#include "train_outputs.hpp"
 
 namespace livgm::apps {
 namespace {
@@ -209,71 +210,34 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
         out.poseShiftM /= double(refined.size()), out.poseShiftDeg /= double(refined.size());
     }
 
-    std::error_code ec;
-    std::filesystem::create_directories(dir + "/renders", ec);
-    if (auto s = g::writeGaussianPly(dir + "/gaussians.ply", cloud); !s.isOk()) return s;
-    if (auto s = g::writeCheckpoint(dir + "/checkpoint.bin", state, cloud.size()); !s.isOk()) return s;
-    // Three held-out views beside their frames, for a person (the report shows them).
-    std::vector<size_t> shown;
-    if (!in.heldOut.empty()) shown = {0, in.heldOut.size() / 2, in.heldOut.size() - 1};
-    shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
-    g::Rasterizer raster(pool);
-    for (size_t k = 0; k < shown.size(); ++k) {
-        const auto& f = in.heldOut[shown[k]];
-        const auto& image = raster.forward(cloud, f.camera, f.pose, {});
-        const std::string stem = dir + "/renders/held_out_" + std::to_string(k);
-        for (const auto& s : {writeRgbPng(stem + "_render.png", f.camera.width, f.camera.height, image.colour.data()),
-                              writeRgbPng(stem + "_frame.png", f.camera.width, f.camera.height, f.rgb.data())}) {
-            if (!s.isOk()) return s;
-        }
-    }
-
-    core::JsonWriter j;
-    j.beginObject()
-        .field("case", setup.name)
-        .field("resumed_at_iteration", o.resume ? int64_t(history.empty() ? 0 : history.front().iteration - 1) : int64_t(0))
-        .field("init", setup.init)
-        .field("optimise_positions", setup.positions)
-        .field("optimise_shape", setup.shape)
-        .field("refine_poses", setup.refinePoses)
-        .field("gaussians_initial", uint64_t{out.initial})
-        .field("gaussians", uint64_t{out.final})
-        .field("densify", o.densify && setup.positions)
-        .field("cloned", uint64_t{out.cloned})
-        .field("split", uint64_t{out.split})
-        .field("pruned", uint64_t{out.pruned})
-        .field("held_back_by_budget", uint64_t{out.heldBack})
-        .field("memory_budget_mb", o.memoryBudgetMb)
-        .field("coloured", uint64_t{colours.coloured})
-        .field("training_frames", uint64_t{in.training.size()})
-        .field("held_out_frames", uint64_t{in.heldOut.size()})
-        .field("downscale", o.downscale)
-        .field("training_seconds", out.seconds)
-        .field("mean_pose_change_m", out.poseShiftM)
-        .field("mean_pose_change_deg", out.poseShiftDeg)
-        .field("held_out_psnr_before_db", out.before)
-        .field("held_out_psnr_db", out.after)
-        .field("stopped", out.stopped);
-    j.key("renders").beginArray();
-    for (size_t k = 0; k < shown.size(); ++k)
-        j.beginObject()
-            .field("render", "renders/held_out_" + std::to_string(k) + "_render.png")
-            .field("frame", "renders/held_out_" + std::to_string(k) + "_frame.png")
-            .field("psnr_db", after[shown[k]])
-            .endObject();
-    j.endArray();
-    j.key("held_out_psnr_per_frame_db").beginArray();
-    for (double p : after) j.value(p);
-    j.endArray().key("iterations").beginArray();
-    for (const auto& s : history)
-        j.beginObject()
-            .field("iteration", s.iteration)
-            .field("loss", s.loss)
-            .field("gaussians", uint64_t{s.gaussians})
-            .field("ms", s.seconds * 1e3)
-            .endObject();
-    j.endArray().endObject();
-    if (auto s = writeTextAtomically(dir + "/train_stats.json", j.str()); !s.isOk()) return s;
+    const auto runFields = [&](core::JsonWriter& j) {
+        j.field("case", setup.name)
+            .field("resumed_at_iteration", o.resume ? int64_t(history.empty() ? 0 : history.front().iteration - 1) : int64_t(0))
+            .field("init", setup.init)
+            .field("optimise_positions", setup.positions)
+            .field("optimise_shape", setup.shape)
+            .field("refine_poses", setup.refinePoses)
+            .field("gaussians_initial", uint64_t{out.initial})
+            .field("gaussians", uint64_t{out.final})
+            .field("densify", o.densify && setup.positions)
+            .field("cloned", uint64_t{out.cloned})
+            .field("split", uint64_t{out.split})
+            .field("pruned", uint64_t{out.pruned})
+            .field("held_back_by_budget", uint64_t{out.heldBack})
+            .field("memory_budget_mb", o.memoryBudgetMb)
+            .field("coloured", uint64_t{colours.coloured})
+            .field("training_frames", uint64_t{in.training.size()})
+            .field("held_out_frames", uint64_t{in.heldOut.size()})
+            .field("downscale", o.downscale)
+            .field("training_seconds", out.seconds)
+            .field("mean_pose_change_m", out.poseShiftM)
+            .field("mean_pose_change_deg", out.poseShiftDeg)
+            .field("held_out_psnr_before_db", out.before)
+            .field("held_out_psnr_db", out.after)
+            .field("stopped", out.stopped);
+    };
+    if (auto s = writeTrainedMap(dir, {cloud, state, in.heldOut, after, history}, runFields, pool); !s.isOk())
+        return s;
     spdlog::info("train{}: {} iterations in {:.0f} s; {} -> {} Gaussians ({} cloned, {} split, {} pruned{}); "
                  "held-out PSNR {:.2f} dB (was {:.2f}); {}/gaussians.ply",
                  setup.name.empty() ? "" : " case " + setup.name, history.size(), out.seconds, out.initial,

@@ -65,11 +65,7 @@ Eigen::Isometry3d worldFromOptical(const Eigen::Isometry3d& worldFromBody,
     return worldFromBody * bodyFromCamera * cameraFromOptical;
 }
 
-core::Result<KeyframeLoad> loadKeyframes(const std::string& sessionDir,
-                                         const core::CameraDescription& camera,
-                                         const Eigen::Isometry3d& bodyFromCamera,
-                                         const Trajectory& worldFromBody,
-                                         const KeyframeOptions& options) {
+Status trainableCamera(const core::CameraDescription& camera) {
     for (double d : camera.distortion) {
         if (d != 0)
             return Status(StatusCode::InvalidInput,
@@ -78,6 +74,40 @@ core::Result<KeyframeLoad> loadKeyframes(const std::string& sessionDir,
                               "written yet (train on a rig file with distortion: [0, 0, 0, 0, 0] "
                               "only if the frames are already rectified)");
     }
+    return Status::ok();
+}
+
+core::Result<Keyframe> unposedKeyframe(const core::Image& image, const core::CameraDescription& camera,
+                                       int downscale) {
+    Keyframe k;
+    int w = 0, h = 0;
+    auto rgb = planarRgb(image, downscale, w, h);
+    if (!rgb.isOk()) return rgb.status();
+    k.stampNs = image.header.stamp.nanoseconds();
+    k.camera = scaledCamera(camera, downscale);
+    if (k.camera.width != w || k.camera.height != h)
+        return Status(StatusCode::InvalidInput,
+                      camera.topicPrefix + "/image_raw: frames of " + std::to_string(image.width) + " x " +
+                          std::to_string(image.height) + " but the rig file says " +
+                          std::to_string(camera.width) + " x " + std::to_string(camera.height));
+    k.rgb = std::move(rgb).value();
+    return k;
+}
+
+bool poseKeyframe(Keyframe& frame, const Trajectory& worldFromBody, const Eigen::Isometry3d& bodyFromCamera) {
+    // Within a scan period of the LIO's poses (they come at 10 Hz).
+    const auto body = interpolatePose(worldFromBody, frame.stampNs, 150'000'000);
+    if (!body) return false;
+    frame.pose = cameraPoseOf(worldFromOptical(*body, bodyFromCamera));
+    return true;
+}
+
+core::Result<KeyframeLoad> loadKeyframes(const std::string& sessionDir,
+                                         const core::CameraDescription& camera,
+                                         const Eigen::Isometry3d& bodyFromCamera,
+                                         const Trajectory& worldFromBody,
+                                         const KeyframeOptions& options) {
+    if (auto s = trainableCamera(camera); !s.isOk()) return s;
     const std::string topic = camera.topicPrefix + "/image_raw";
     KeyframeLoad load;
     size_t seen = 0;
@@ -85,25 +115,14 @@ core::Result<KeyframeLoad> loadKeyframes(const std::string& sessionDir,
     const auto onMessage = [&](const core::Message& m) {
         const auto* image = std::get_if<std::shared_ptr<const core::Image>>(&m.payload);
         if (!image || !error.empty() || seen++ % size_t(std::max(options.every, 1)) != 0) return;
-        const int64_t t = (*image)->header.stamp.nanoseconds();
-        // Within a scan period of the LIO's poses (they come at 10 Hz).
-        const auto body = interpolatePose(worldFromBody, t, 150'000'000);
-        if (!body) return void(++load.outsideTrajectory);
-        Keyframe k;
-        int w = 0, h = 0;
-        auto rgb = planarRgb(**image, options.downscale, w, h);
-        if (!rgb.isOk()) return void(error = rgb.status().message());
-        k.stampNs = t;
-        k.camera = scaledCamera(camera, options.downscale);
-        if (k.camera.width != w || k.camera.height != h) {
-            error = topic + ": frames of " + std::to_string((*image)->width) + " x " +
-                    std::to_string((*image)->height) + " but the rig file says " +
-                    std::to_string(camera.width) + " x " + std::to_string(camera.height);
-            return;
-        }
-        k.rgb = std::move(rgb).value();
-        k.pose = cameraPoseOf(worldFromOptical(*body, bodyFromCamera));
-        load.frames.push_back(std::move(k));
+        // The trajectory first: a frame outside it is not decoded for nothing.
+        Keyframe probe;
+        probe.stampNs = (*image)->header.stamp.nanoseconds();
+        if (!poseKeyframe(probe, worldFromBody, bodyFromCamera)) return void(++load.outsideTrajectory);
+        auto k = unposedKeyframe(**image, camera, options.downscale);
+        if (!k.isOk()) return void(error = k.status().message());
+        k->pose = probe.pose;
+        load.frames.push_back(std::move(k).value());
     };
     auto read = readSession(sessionDir, {topic}, onMessage);
     if (!read.isOk()) return read.status();

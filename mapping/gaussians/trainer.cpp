@@ -66,6 +66,23 @@ double sceneExtent(const std::vector<Keyframe>& frames) {
     return 1.1 * std::max(largest, 0.1);
 }
 
+void growTrainerState(TrainerState& state, size_t added, int shDegree) {
+    // The moments follow trainGaussians' fixed order of its Adams: 3 mean, 3 scale, 4 rotation,
+    // opacity, then the colour with all SH values of a Gaussian together. A group never
+    // stepped (or cleared by an opacity reset) has none and starts whole later.
+    constexpr size_t kColourGroup = 11;
+    for (size_t k = 0; k < state.moments.size(); ++k) {
+        auto& m = state.moments[k];
+        const size_t stride = k / 2 == kColourGroup ? size_t(3) * shCoefficients(shDegree) : 1;
+        if (!m.empty()) m.resize(m.size() + added * stride, 0.0f);
+    }
+    auto& screen = state.screen;
+    if (!screen.visibleViews.empty()) {
+        const size_t n = screen.visibleViews.size() + added;
+        screen.screenGradient.resize(n, 0.0f), screen.visibleViews.resize(n, 0), screen.maxRadiusPx.resize(n, 0.0f);
+    }
+}
+
 TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frames, core::WorkerPool& pool,
                         const TrainOptions& options, const std::function<void(const IterationStats&)>& onIteration,
                         TrainerState* state) {

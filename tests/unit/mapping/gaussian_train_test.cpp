@@ -232,5 +232,51 @@ TEST(Trainer, ACheckpointedRunGoesOnExactlyWhereItStopped) {
     EXPECT_NE(damaged.status().message().find("cut short"), std::string::npos) << damaged.status().message();
 }
 
+// livgm record --map: the LIO keeps points while the map trains, so Gaussians join a map in
+// the middle of its training. They start with zero optimiser moments; the Gaussians already
+// there keep theirs, and training goes on over the whole map.
+TEST(Trainer, GaussiansThatJoinDuringTrainingStartFreshAndTheOthersKeepTheirMoments) {
+    core::WorkerPool pool(2);
+    const Scene s = stripes(pool);
+    // The wall is laid out column by column from y = -1.2: its left half (y < 0) comes first.
+    const GaussianCloud all = disturbed(s.truth);
+    size_t half = 0;
+    while (half < all.size() && all.mean[1][half] < 0) ++half;
+    ASSERT_GT(half, 0u);
+    ASSERT_LT(half, all.size());
+    GaussianCloud cloud = all;
+    cloud.resize(half);
+
+    TrainOptions o;
+    o.iterations = 300;
+    o.stopAfter = 100;
+    o.densify.enabled = false;
+    TrainerState state;
+    trainGaussians(cloud, s.frames, pool, o, {}, &state);
+    ASSERT_EQ(state.iteration, 100);
+    const auto momentsBefore = state.moments;
+
+    cloud.append(all, half);
+    growTrainerState(state, all.size() - half, cloud.shDegree);
+    ASSERT_EQ(state.moments.size(), momentsBefore.size());
+    for (size_t k = 0; k < state.moments.size(); ++k) {
+        const size_t stride = k / 2 == 11 ? size_t(3) * cloud.coefficients() : 1;
+        if (momentsBefore[k].empty()) continue;
+        ASSERT_EQ(state.moments[k].size(), cloud.size() * stride) << "moment vector " << k;
+        EXPECT_TRUE(std::equal(momentsBefore[k].begin(), momentsBefore[k].end(), state.moments[k].begin()));
+        EXPECT_TRUE(std::all_of(state.moments[k].begin() + std::ptrdiff_t(momentsBefore[k].size()),
+                                state.moments[k].end(), [](float v) { return v == 0; }));
+    }
+    const double grown = framePsnr(cloud, s.frames, pool)[1];
+    o.stopAfter = 0;
+    const auto rest = trainGaussians(cloud, s.frames, pool, o, {}, &state);
+    ASSERT_EQ(rest.history.size(), 200u);
+    EXPECT_TRUE(rest.stopped.empty()) << rest.stopped;
+    const double after = framePsnr(cloud, s.frames, pool)[1];
+    std::printf("PSNR with the right half just joined %.1f dB, after 200 more iterations %.1f dB\n", grown, after);
+    EXPECT_GT(after, grown + 5);
+    EXPECT_GT(after, 25);
+}
+
 }  // namespace
 }  // namespace livgm::mapping::gaussians

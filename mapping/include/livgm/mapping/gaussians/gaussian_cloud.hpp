@@ -38,6 +38,18 @@ struct GaussianCloudT {
         opacityLogit.resize(n);
         sh.resize(n * 3 * coefficients());
     }
+
+    // Appends `from`'s Gaussians [first, from.size()); both clouds must have one SH degree.
+    void append(const GaussianCloudT& from, size_t first) {
+        for (int k = 0; k < 3; ++k) {
+            mean[k].insert(mean[k].end(), from.mean[k].begin() + first, from.mean[k].end());
+            logScale[k].insert(logScale[k].end(), from.logScale[k].begin() + first, from.logScale[k].end());
+        }
+        for (int k = 0; k < 4; ++k)
+            rotation[k].insert(rotation[k].end(), from.rotation[k].begin() + first, from.rotation[k].end());
+        opacityLogit.insert(opacityLogit.end(), from.opacityLogit.begin() + first, from.opacityLogit.end());
+        sh.insert(sh.end(), from.sh.begin() + first * 3 * coefficients(), from.sh.end());
+    }
 };
 
 using GaussianCloud = GaussianCloudT<float>;

@@ -40,6 +40,19 @@ PinholeCamera scaledCamera(const core::CameraDescription& camera, int downscale)
 Eigen::Isometry3d worldFromOptical(const Eigen::Isometry3d& worldFromBody,
                                    const Eigen::Isometry3d& bodyFromCamera);
 
+// OK when the camera's frames can be trained on as they come: no lens distortion yet.
+core::Status trainableCamera(const core::CameraDescription& camera);
+
+// An image message as a keyframe of `camera` at 1/downscale, not posed yet; the error names an
+// encoding it cannot read or a size the rig file does not give. `livgm record --map` decodes a
+// frame as it arrives and poses it once the live LIO has passed its stamp.
+core::Result<Keyframe> unposedKeyframe(const core::Image& image, const core::CameraDescription& camera,
+                                       int downscale);
+
+// Poses the frame by the body trajectory at its stamp; false when the stamp is outside the
+// trajectory or in a gap of it.
+bool poseKeyframe(Keyframe& frame, const Trajectory& worldFromBody, const Eigen::Isometry3d& bodyFromCamera);
+
 struct KeyframeLoad {
     std::vector<Keyframe> frames;
     size_t outsideTrajectory = 0;  // frames before the LIO started or in a gap of it

@@ -68,6 +68,11 @@ struct TrainerState {
     bool opacitiesReset = false;
 };
 
+// After `added` Gaussians were appended to the cloud a state was trained on (`livgm record
+// --map` adds the LIO's new points while it trains): their optimiser moments and densify
+// statistics start from zero, as a clone's do, and the others keep theirs.
+void growTrainerState(TrainerState& state, size_t added, int shDegree);
+
 struct TrainRun {
     std::vector<IterationStats> history;
     std::vector<CameraPose> poses;  // each frame's pose at the end: refined, with refinePoses

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// What `livgm train` and `livgm record --map` leave in a map folder: gaussians.ply (the
+// standard 3DGS PLY), checkpoint.bin (`livgm train --resume` goes on from it), three held-out
+// views beside their frames (renders/, the report shows them) and train_stats.json.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "livgm/core/json_writer.hpp"
+#include "livgm/core/worker_pool.hpp"
+#include "livgm/mapping/gaussians/trainer.hpp"
+
+namespace livgm::apps {
+
+struct TrainedMap {
+    const mapping::gaussians::GaussianCloud& cloud;
+    const mapping::gaussians::TrainerState& state;
+    const std::vector<mapping::gaussians::Keyframe>& heldOut;
+    const std::vector<double>& heldOutPsnr;  // per held-out frame, after training
+    const std::vector<mapping::gaussians::IterationStats>& history;
+};
+
+// Writes the four into `dir`. train_stats.json holds `runFields` (what the run was: its
+// case, counts, times) followed by the renders, the held-out PSNR of each frame and the
+// iterations.
+core::Status writeTrainedMap(const std::string& dir, const TrainedMap& map,
+                             const std::function<void(core::JsonWriter&)>& runFields, core::WorkerPool& pool);
+
+}  // namespace livgm::apps
