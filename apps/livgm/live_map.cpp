@@ -40,7 +40,8 @@ double mean(const std::vector<double>& v) {
 // Every other one, from the first.
 void thinByHalf(std::vector<g::Keyframe>& frames) {
     size_t kept = 0;
-    for (size_t i = 0; i < frames.size(); i += 2) frames[kept++] = std::move(frames[i]);
+    for (size_t i = 0; i < frames.size(); i += 2, ++kept)
+        if (kept != i) frames[kept] = std::move(frames[i]);  // a self-move would empty it
     frames.resize(kept);
 }
 
@@ -136,11 +137,11 @@ void LiveMap::grow(core::WorkerPool& pool) {
         training_.push_back(std::move(frame));
     }
     const size_t heldOutCap = options_.holdOutEvery > 0 ? std::max<size_t>(options_.maxFrames / options_.holdOutEvery, 1) : 1;
-    if (training_.size() > options_.maxFrames) {
+    while (training_.size() > options_.maxFrames) {
         framesLetGo_ += training_.size() / 2, thinByHalf(training_);
         state_.order.clear();  // its indices named the frames before; a new epoch begins
     }
-    if (heldOut_.size() > heldOutCap) framesLetGo_ += heldOut_.size() / 2, thinByHalf(heldOut_);
+    while (heldOut_.size() > heldOutCap) framesLetGo_ += heldOut_.size() / 2, thinByHalf(heldOut_);
 
     // The LIO's new points, shaped with all the points of their planes.
     const auto& points = progress.points;
@@ -212,6 +213,10 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
                           (firstError_.empty() ? std::string() : ": " + firstError_)
                     : "none of the camera's frames fell inside the LIO's trajectory"};
     if (cloud_.size() == 0) return {core::StatusCode::Unavailable, "the LIO kept no point to start the map from"};
+    if (state_.iteration == 0)
+        spdlog::warn("map: no time to train ({} s of data went by at {:.2f} s of training per s; a replay at "
+                     "--rate 0 leaves none): the map is the LiDAR start, coloured; livgm train trains it",
+                     firstStampNs_ < 0 ? 0.0 : double(lastStampNs_ - firstStampNs_) * 1e-9, options_.budget);
     // What the LiDAR start alone gives (as livgm train's "before"): every point, coloured from
     // every frame, untrained.
     const auto progress = lio_.progress();

@@ -29,8 +29,8 @@ struct LiveMapOptions {
     int iterations = 3000;  // the schedule's length (learning rates, densify window) and the cap
     int downscale = 2;
     int holdOutEvery = 8;
-    // Frames kept in memory for training (about 1 MB each at 320 × 256); past it every other
-    // one is let go, so a long recording keeps frames from all of it.
+    // Training frames kept in memory (about 1 MB each at 320 × 256); past it every other one is
+    // let go, so a long recording keeps frames from all of it. The held-out ones: an eighth.
     size_t maxFrames = 600;
     double memoryBudgetMb = 1024;  // the Gaussians' training memory, as livgm train's
     unsigned threads = 2;

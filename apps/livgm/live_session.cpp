@@ -134,6 +134,11 @@ void addLiveSessionOptions(CLI::App& app, LiveSessionOptions& options,
     app.add_option("--map-downscale", options.mapDownscale, "Train on frames this many times smaller")
         ->check(CLI::Range(1, 16))
         ->capture_default_str();
+    app.add_option("--map-max-frames", options.mapMaxFrames,
+                   "Training frames kept in memory (about 1 MB each at 320 x 256); past it every "
+                   "other one is let go")
+        ->check(CLI::Range(size_t{8}, size_t{100000}))
+        ->capture_default_str();
 }
 
 std::string loadLiveSession(const LiveSessionOptions& options, const std::string& rigFile,
@@ -215,6 +220,7 @@ int runLiveSession(const LiveSessionOptions& options, LiveSession& in) {
     if (options.map && liveLio) {
         LiveMapOptions mo;
         mo.budget = options.mapBudget, mo.iterations = options.mapIterations, mo.downscale = options.mapDownscale;
+        mo.maxFrames = options.mapMaxFrames;
         liveMap = std::make_unique<LiveMap>(bus, in.rig, *liveLio, mo);
     }
     recorder::ServiceNotifier notifier;

@@ -35,6 +35,7 @@ struct LiveSessionOptions {
     double mapBudget = 0.5;
     int mapIterations = 3000;
     int mapDownscale = 2;
+    size_t mapMaxFrames = 600;
 };
 
 void addLiveSessionOptions(CLI::App& app, LiveSessionOptions& options,

@@ -57,6 +57,17 @@ echo "held-out PSNR after $its iterations: live $live dB, offline $offline dB"
 # Live, the last frames joined late and got fewer iterations than the first ones.
 check "the live map is within 4 dB of the offline one ($live vs $offline)" holds "$live >= $offline - 4"
 
+# The same log replayed as fast as it goes, keeping at most 40 training frames: the map lets
+# every other one go when it is full, and with no time to train says so.
+"$livgm" replay "$session" --rate 0 --lio --map --map-max-frames 40 --out "$work/replay" >"$work/replay.out" 2>"$work/replay.err"
+check "replay --lio --map exits 0 ($(tail -1 "$work/replay.err"))" test $? -eq 0
+replayed=$(ls -d "$work"/replay/*/map)
+r() { json "$1" <"$replayed/train_stats.json"; }
+check "it kept at most 40 training frames ($(r j.training_frames), $(r j.frames_let_go) let go)" \
+    holds "$(r j.training_frames) <= 40 && $(r j.training_frames) >= 20 && $(r j.frames_let_go) > 0"
+check "it kept held-out frames from the whole log ($(r j.held_out_frames))" holds "$(r j.held_out_frames) >= 3"
+check "it says it had no time to train" grep -q "no time to train" "$work/replay.err"
+
 # Bad input: refused before anything is recorded.
 refused() {  # refused NAME EXPECTED RIG ARGS...: exit 2, and the message says EXPECTED
     local name=$1 expected=$2 rig=$3
