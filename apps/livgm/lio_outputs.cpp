@@ -52,6 +52,8 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("started_from_scans", w.startedFromScans)
         .field("bootstrap_failure", w.bootstrapFailure)
         .field("start_retries", w.startRetries)
+        .field("abandoned_starts", w.abandonedStarts)
+        .field("abandoned_why", w.abandonedWhy)
         .endObject();
     j.key("memory").beginArray();
     for (const auto& m : memory) {
@@ -134,6 +136,11 @@ core::Status writeLioOutputs(const std::string& dir, const mapping::LidarInertia
                 "lio: the start waited {:.1f} s more for scans that fix every direction "
                 "(the last that did not: {})",
                 w.startRetries * lio.config().movingStartRetrySeconds, w.bootstrapFailure);
+        }
+        if (w.abandonedStarts) {
+            spdlog::info("lio: {} start(s) from motion abandoned and made again from the scans after ({}); "
+                         "the trajectory begins with the last",
+                         w.abandonedStarts, w.abandonedWhy);
         }
     } else if (w.movingStart) {
         spdlog::warn(

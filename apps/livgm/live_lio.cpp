@@ -33,6 +33,7 @@ LiveLio::Progress LiveLio::progress() const {
     p.trajectory = lio_.trajectory();
     p.points.points = lio_.keptPoints();
     p.points.planeIds = lio_.map().planeIdsAt(p.points.points);
+    p.abandonedStarts = lio_.warnings().abandonedStarts;
     return p;
 }
 

@@ -28,6 +28,9 @@ class LiveLio {
     struct Progress {
         mapping::Trajectory trajectory;
         mapping::PlanePoints points;
+        // Starts the LIO dropped (LioConfig::abandonStartWithinSeconds): with each, the world,
+        // the trajectory and the points begin again.
+        uint64_t abandonedStarts = 0;
     };
     Progress progress() const;
 

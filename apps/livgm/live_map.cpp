@@ -113,6 +113,18 @@ bool LiveMap::takeFrames(std::chrono::milliseconds wait) {
 
 void LiveMap::grow(core::WorkerPool& pool) {
     const auto progress = lio_.progress();
+    if (progress.abandonedStarts != abandonedStarts_) {
+        // The LIO started again in a new world: what was posed in the old one is let go.
+        spdlog::info("map: the LIO made its start again; the map starts over");
+        abandonedStarts_ = progress.abandonedStarts;
+        framesLetGo_ += training_.size() + heldOut_.size();
+        training_.clear(), heldOut_.clear(), history_.clear();
+        cloud_ = {};
+        state_ = {};
+        pointsTaken_ = 0;
+        trainingSeconds_ = 0;
+        firstStampNs_ = waiting_.empty() ? -1 : waiting_.front().stampNs;
+    }
     const auto& trajectory = progress.trajectory;
     if (trajectory.empty()) return;
     const int64_t reached = trajectory.back().stampNs;

@@ -72,6 +72,7 @@ class LiveMap {
     mapping::gaussians::TrainerState state_;
     std::vector<mapping::gaussians::IterationStats> history_;
     size_t pointsTaken_ = 0;  // of the LIO's kept points, those already in the map
+    uint64_t abandonedStarts_ = 0;  // the LIO's, when the map began
     int64_t firstStampNs_ = -1, lastStampNs_ = -1;
     double trainingSeconds_ = 0;
     double lastIterationSeconds_ = 0.05;

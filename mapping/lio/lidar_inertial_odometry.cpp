@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <unordered_set>
 
 namespace livgm::mapping {
@@ -209,6 +210,9 @@ bool LidarInertialOdometry::startFromMotion() {
     filter_.emplace(x, p, settling);
     settledAtNs_ =
         result.poses.back().stampNs + static_cast<int64_t>(config_.movingStartSettleSeconds * 1e9);
+    if (warnings_.abandonedStarts < uint64_t(std::max(config_.maxAbandonedStarts, 0)))
+        abandonableUntilNs_ = result.poses.back().stampNs +
+                              static_cast<int64_t>(config_.abandonStartWithinSeconds * 1e9);
     startedStill_ = false;
     warnings_.movingStart = true;
     warnings_.startedFromScans = true;
@@ -365,6 +369,24 @@ std::vector<LidarInertialOdometry::PoseAt> LidarInertialOdometry::propagateTo(in
     return poses;
 }
 
+void LidarInertialOdometry::abandonStart(const std::string& why) {
+    ++warnings_.abandonedStarts;
+    warnings_.abandonedWhy = why;
+    filter_.reset();
+    map_ = VoxelMap(config_.map);
+    mapEmpty_ = true;
+    trajectory_.clear();
+    stats_.clear();
+    keptPoints_.clear();
+    keptCells_.clear();
+    settledAtNs_ = 0;
+    abandonableUntilNs_ = 0;
+    // The IMU left (from the scan's end on) starts the next wait, with a wait of its own; the
+    // scan itself is dropped by the caller, the ones after it wait for the new start.
+    stillFrom_ = 0;
+    firstImuNs_ = imu_.front().stampNs;
+}
+
 void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t endNs) {
     const auto started = std::chrono::steady_clock::now();
     ScanStats stats;
@@ -446,7 +468,18 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
         stats.degenerate =
             result.constraints > 0 && result.positionConditioning < config_.degenerateBelow;
         if (result.constraints == 0) ++warnings_.unmatchedScans;
+        if (abandonableUntilNs_ && endNs <= abandonableUntilNs_ && result.constraints > 0 &&
+            result.positionConditioning < config_.abandonStartBelow) {
+            char why[160];
+            std::snprintf(why, sizeof why,
+                          "the scan %.1f s after the start from motion fixes almost no direction "
+                          "(position conditioning %.4f)",
+                          config_.abandonStartWithinSeconds - (abandonableUntilNs_ - endNs) * 1e-9,
+                          result.positionConditioning);
+            return abandonStart(why);
+        }
     }
+    if (abandonableUntilNs_ && endNs > abandonableUntilNs_) abandonableUntilNs_ = 0;
     // Into the map the points go with the pose's uncertainty too (VoxelMap does the same): a
     // plane built while the pose was poorly known must not claim more than it knows. The first
     // scan of an empty map defines the world, so its pose is exact by definition.

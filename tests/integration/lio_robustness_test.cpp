@@ -189,6 +189,35 @@ TEST(LioStart, AStartWaitsUntilItsScansFixEveryDirection) {
     }
 }
 
+// Joined at 8.5 or 25.5 s, the wait's scans are good and the start is close, but about a second
+// after the filter takes over it meets the bare west wall from 1-2 m (position conditioning
+// 0.001-0.002), before its velocity, gravity and biases have settled: from there the IMU alone
+// carried it 66 and 53 cm off. Such a start is now dropped and made again after the wall.
+TEST(LioStart, AStartThatMeetsABlankWallBeforeItSettledIsMadeAgainAfterIt) {
+    const auto gt = readTumTrajectory(gSession + "/gt/trajectory.tum");
+    ASSERT_TRUE(gt.isOk());
+    const auto messages = readMessages();
+    for (const double from : {8.5, 25.5}) {
+        const auto lio = runFrom(messages, from);
+        const auto& w = lio.warnings();
+        EXPECT_TRUE(w.startedFromScans) << w.bootstrapFailure;
+        EXPECT_EQ(w.abandonedStarts, 1u) << "from " << from << " s";
+        EXPECT_NE(w.abandonedWhy.find("fixes almost no direction"), std::string::npos) << w.abandonedWhy;
+        const double firstPose = (lio.trajectory().front().stampNs - gt->front().stampNs) * 1e-9;
+        // The wall is behind the new start: its window begins after it.
+        EXPECT_GT(firstPose, from + 3) << "from " << from << " s";
+        EXPECT_LT(firstPose, from + 6) << "from " << from << " s";
+        EXPECT_EQ(lio.scanStats().front().stampNs, lio.trajectory().front().stampNs);
+        const auto errors = compareTrajectories(gt.value(), lio.trajectory());
+        ASSERT_TRUE(errors.isOk()) << errors.status().message();
+        std::printf("from %.2f s: %lu abandoned (%s), first pose %.2f s, ATE %.4f m\n", from,
+                    static_cast<unsigned long>(w.abandonedStarts), w.abandonedWhy.c_str(), firstPose,
+                    errors->ateRmseM);
+        EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
+        EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+    }
+}
+
 // Without scans in the wait there is nothing to register: the start moves on with the stream
 // and starts from the first scans that come (here 2.5 s after the IMU), saying how long it
 // waited and why.

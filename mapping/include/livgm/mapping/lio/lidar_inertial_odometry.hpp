@@ -55,6 +55,16 @@ struct LioConfig {
     // 90 moving starts of bench/lio_moving_start.sh ended 12-54 cm off; with 1e-2, one).
     double movingStartAccelSigma = 1e-2;
     double movingStartSettleSeconds = 10;
+    // A start from motion whose filter meets a scan that fixes almost nothing (a blank wall
+    // at arm's length: position conditioning under abandonStartBelow) within this long of
+    // starting has not yet settled the velocity, gravity and biases that the IMU alone must
+    // then carry it on, and in the room walk went 10-66 cm off from there. Such a start is
+    // abandoned: map and trajectory are dropped and the start is made again from the scans
+    // after it, at most maxAbandonedStarts times. (The corridor's degenerate scans, along its
+    // axis only, stay above 0.005.)
+    double abandonStartWithinSeconds = 2;
+    double abandonStartBelow = 0.002;
+    int maxAbandonedStarts = 3;
     double stillGyroRadS = 0.05;  // a sample this far from the window's mean ends the stillness
     double stillAccelMS2 = 0.15;
     double maxImuGapS = 0.05;       // a longer gap between IMU samples is reported
@@ -93,6 +103,8 @@ struct LioWarnings {
     bool startedFromScans = false;
     std::string bootstrapFailure;  // the last: a later try may have started it
     uint64_t startRetries = 0;     // times the start's window moved on (movingStartRetrySeconds)
+    uint64_t abandonedStarts = 0;  // moving starts dropped for a blank scan soon after them
+    std::string abandonedWhy;      // the last
 };
 
 class LidarInertialOdometry {
@@ -132,6 +144,9 @@ class LidarInertialOdometry {
     // Drops the wait's first `seconds` of IMU samples and the scans that begin before the rest.
     void moveStartWindow(double seconds);
     void processScan(const core::PointCloud& scan, int64_t endNs);
+    // Drops the filter, map and trajectory of a start from motion that met a blank scan too
+    // soon (LioConfig::abandonStartWithinSeconds); the next start comes from the scans after.
+    void abandonStart(const std::string& why);
     void insertAtInitialPose(const core::PointCloud& scan);
     // The point, if it is finite (else counted) and beyond the blind distance.
     std::optional<Eigen::Vector3d> usable(const core::LidarPoint& point);
@@ -164,6 +179,7 @@ class LidarInertialOdometry {
     bool startedStill_ = false;
     int64_t firstImuNs_ = 0;
     int64_t settledAtNs_ = 0;   // after a moving start: when the IMU's own noise applies again
+    int64_t abandonableUntilNs_ = 0;  // after a start from motion: see abandonStartWithinSeconds
     size_t stillFrom_ = 0;      // in imu_, before the filter starts: the current still run
     int64_t stillStartNs_ = 0;  // of the run the filter started from
     Trajectory trajectory_;
