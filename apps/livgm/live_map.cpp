@@ -24,12 +24,14 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 // How often the map looks at the LIO's progress: new points come with every scan, and a
-// look costs a plane lookup of every kept point under the LIO's lock.
-constexpr auto kGrowEvery = std::chrono::seconds(1);
+// look costs a plane lookup of every kept point under the LIO's lock and a render of the whole
+// map for each frame that colours the new Gaussians (in the 14 s test, a third of the budget
+// when it was every second from ten frames).
+constexpr auto kGrowEvery = std::chrono::seconds(2);
 // A run of iterations lasts about this long, so the queue is emptied at least this often.
 constexpr double kRunSeconds = 0.2;
-// New Gaussians take their colour from the frames of the last seconds: those that saw them.
-constexpr size_t kColourFrames = 10;
+// New Gaussians take their colour from the latest frames: those that saw them.
+constexpr size_t kColourFrames = 5;
 // Frames the LIO has not reached yet, at most (a LIO that never starts must not hoard them).
 constexpr size_t kMaxWaitingFrames = 100;
 
@@ -83,7 +85,11 @@ void LiveMap::run() {
         const bool trainable = withinBudget();
         if (!takeFrames(trainable ? std::chrono::milliseconds(0) : std::chrono::milliseconds(50))) break;
         if (Clock::now() >= nextGrow) {
+            // Growing the map (shaping and colouring the new Gaussians) is the map's work too,
+            // and counts against the budget with the training.
+            const auto started = Clock::now();
             grow(pool);
+            growSeconds_ += std::chrono::duration<double>(Clock::now() - started).count();
             nextGrow = Clock::now() + kGrowEvery;
         }
         if (trainable) trainABit(pool);
@@ -122,7 +128,7 @@ void LiveMap::grow(core::WorkerPool& pool) {
         cloud_ = {};
         state_ = {};
         pointsTaken_ = 0;
-        trainingSeconds_ = 0;
+        trainingSeconds_ = growSeconds_ = 0;
         firstStampNs_ = waiting_.empty() ? -1 : waiting_.front().stampNs;
     }
     const auto& trajectory = progress.trajectory;
@@ -190,7 +196,8 @@ void LiveMap::grow(core::WorkerPool& pool) {
 bool LiveMap::withinBudget() const {
     if (firstStampNs_ < 0 || !stopped_.empty() || state_.iteration >= options_.iterations) return false;
     const double dataSeconds = double(lastStampNs_ - firstStampNs_) * 1e-9;
-    return trainingSeconds_ < options_.budget * dataSeconds && !training_.empty() && cloud_.size() > 0;
+    return trainingSeconds_ + growSeconds_ < options_.budget * dataSeconds && !training_.empty() &&
+           cloud_.size() > 0;
 }
 
 void LiveMap::trainABit(core::WorkerPool& pool) {
@@ -264,6 +271,7 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
             .field("budget_s_per_s", options_.budget)
             .field("data_seconds", dataSeconds)
             .field("training_seconds", trainingSeconds_)
+            .field("growing_seconds", growSeconds_)
             .field("iterations_done", int64_t{state_.iteration})
             .field("iterations_planned", options_.iterations)
             .field("held_out_psnr_before_db", before)
@@ -272,9 +280,10 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
     };
     if (auto s = writeTrainedMap(dir, {cloud_, state_, heldOut_, after, history_}, runFields, pool); !s.isOk())
         return s;
-    spdlog::info("map: {} iterations in {:.0f} s over {:.0f} s of data ({:.2f} s/s); {} Gaussians ({} from the "
-                 "LiDAR); held-out PSNR {:.2f} dB ({:.2f} untrained); {}/gaussians.ply",
-                 state_.iteration, trainingSeconds_, dataSeconds, dataSeconds > 0 ? trainingSeconds_ / dataSeconds : 0.0,
+    spdlog::info("map: {} iterations in {:.0f} s (and {:.0f} s growing the map) over {:.0f} s of data ({:.2f} s/s); "
+                 "{} Gaussians ({} from the LiDAR); held-out PSNR {:.2f} dB ({:.2f} untrained); {}/gaussians.ply",
+                 state_.iteration, trainingSeconds_, growSeconds_, dataSeconds,
+                 dataSeconds > 0 ? (trainingSeconds_ + growSeconds_) / dataSeconds : 0.0,
                  cloud_.size(), gaussiansFromLidar_, mean(after), before, dir);
     if (!stopped_.empty()) return {core::StatusCode::Internal, stopped_ + " (" + dir + " holds that map)"};
     return core::Status::ok();

@@ -5,7 +5,7 @@
 // held out, for the PSNR), and the points the LIO kept since the last look join the map as
 // Gaussians, shaped by their planes and coloured from the latest frames. Training runs on its
 // own thread at the lowest CPU priority, in short runs of iterations, and only while its time
-// stays within `budget` seconds per second of recorded data: it falls behind the recording
+// (training and growing the map) stays within `budget` seconds per second of recorded data: it falls behind the recording
 // rather than slow it, and it empties its bus queue between runs, so it drops nothing. At the
 // end it writes what `livgm train` writes (train_outputs.hpp) into SESSION/map.
 #pragma once
@@ -74,7 +74,7 @@ class LiveMap {
     size_t pointsTaken_ = 0;  // of the LIO's kept points, those already in the map
     uint64_t abandonedStarts_ = 0;  // the LIO's, when the map began
     int64_t firstStampNs_ = -1, lastStampNs_ = -1;
-    double trainingSeconds_ = 0;
+    double trainingSeconds_ = 0, growSeconds_ = 0;  // what the budget counts
     double lastIterationSeconds_ = 0.05;
     size_t framesPosed_ = 0, framesUnposed_ = 0, framesLetGo_ = 0, undecodable_ = 0;
     size_t gaussiansFromLidar_ = 0, heldBackByBudget_ = 0;
