@@ -134,7 +134,6 @@ void LiveMap::grow(core::WorkerPool& pool) {
     const auto& trajectory = progress.trajectory;
     if (trajectory.empty()) return;
     const int64_t reached = trajectory.back().stampNs;
-    std::vector<const g::Keyframe*> recent;
     while (!waiting_.empty() && waiting_.front().stampNs <= reached) {
         g::Keyframe frame = std::move(waiting_.front());
         waiting_.pop_front();
