@@ -4,8 +4,9 @@
 // 100× and scaled by the scene's extent), one random training frame per iteration (an epoch
 // is a shuffle of all), the SH degree raised by one every shIncreaseEvery iterations, and the
 // loss (1 − λ)·L1 + λ·D-SSIM (D-SSIM = 1 − SSIM, λ = 0.2), with 3DGS's structure control
-// (densifier.hpp: clone, split, prune, opacity resets) within a memory budget. Not yet here
-// (issue 12): the Table II cases as one command. Seeded: a run repeats for a given thread count.
+// (densifier.hpp: clone, split, prune, opacity resets) within a memory budget. Seeded: a run
+// repeats for a given thread count. A run can stop and go on from its TrainerState, and its map
+// can grow in between (growTrainerState), as `livgm record --map` trains while it records.
 #pragma once
 
 #include <cstdint>
