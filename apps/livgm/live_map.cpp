@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 
 #include "livgm/core/json_writer.hpp"
 #include "livgm/mapping/gaussians/colour_init.hpp"
@@ -34,10 +33,6 @@ constexpr double kRunSeconds = 0.2;
 constexpr size_t kColourFrames = 5;
 // Frames the LIO has not reached yet, at most (a LIO that never starts must not hoard them).
 constexpr size_t kMaxWaitingFrames = 100;
-
-double mean(const std::vector<double>& v) {
-    return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-}
 
 // Every other one, from the first.
 void thinByHalf(std::vector<g::Keyframe>& frames) {
@@ -88,7 +83,7 @@ void LiveMap::run() {
             // Growing the map (shaping and colouring the new Gaussians) is the map's work too,
             // and counts against the budget with the training.
             const auto started = Clock::now();
-            grow(pool);
+            grow(lio_.progress(), pool);
             growSeconds_ += std::chrono::duration<double>(Clock::now() - started).count();
             nextGrow = Clock::now() + kGrowEvery;
         }
@@ -117,8 +112,7 @@ bool LiveMap::takeFrames(std::chrono::milliseconds wait) {
     return !queue_->closedAndEmpty();
 }
 
-void LiveMap::grow(core::WorkerPool& pool) {
-    const auto progress = lio_.progress();
+void LiveMap::grow(const LiveLio::Progress& progress, core::WorkerPool& pool) {
     if (progress.abandonedStarts != abandonedStarts_) {
         // The LIO started again in a new world: what was posed in the old one is let go.
         spdlog::info("map: the LIO made its start again; the map starts over");
@@ -192,10 +186,13 @@ void LiveMap::grow(core::WorkerPool& pool) {
     pointsTaken_ = points.points.size();
 }
 
+double LiveMap::dataSeconds() const {
+    return firstStampNs_ < 0 ? 0 : double(lastStampNs_ - firstStampNs_) * 1e-9;
+}
+
 bool LiveMap::withinBudget() const {
     if (firstStampNs_ < 0 || !stopped_.empty() || state_.iteration >= options_.iterations) return false;
-    const double dataSeconds = double(lastStampNs_ - firstStampNs_) * 1e-9;
-    return trainingSeconds_ + growSeconds_ < options_.budget * dataSeconds && !training_.empty() &&
+    return trainingSeconds_ + growSeconds_ < options_.budget * dataSeconds() && !training_.empty() &&
            cloud_.size() > 0;
 }
 
@@ -222,7 +219,8 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
     queue_->close();
     if (thread_.joinable()) thread_.join();
     core::WorkerPool pool(options_.threads);
-    grow(pool);  // the LIO has finished: its last poses and points
+    const auto progress = lio_.progress();  // the LIO has finished: its last poses and points
+    grow(progress, pool);
     const std::string dir = sessionDir + "/map";
     if (training_.empty())
         return {core::StatusCode::Unavailable,
@@ -234,17 +232,15 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
     if (state_.iteration == 0)
         spdlog::warn("map: no time to train ({} s of data went by at {:.2f} s of training per s; a replay at "
                      "--rate 0 leaves none): the map is the LiDAR start, coloured; livgm train trains it",
-                     firstStampNs_ < 0 ? 0.0 : double(lastStampNs_ - firstStampNs_) * 1e-9, options_.budget);
+                     dataSeconds(), options_.budget);
     // What the LiDAR start alone gives (as livgm train's "before"): every point, coloured from
     // every frame, untrained.
-    const auto progress = lio_.progress();
     g::GaussianCloud untrained = g::gaussiansFromPlanePoints(progress.points);
     g::colourFromKeyframes(untrained, training_, pool);
-    const double before = mean(g::framePsnr(untrained, heldOut_, pool));
+    const double before = meanOf(g::framePsnr(untrained, heldOut_, pool));
     const auto after = g::framePsnr(cloud_, heldOut_, pool);
     size_t cloned = 0, split = 0, pruned = 0, heldBack = heldBackByBudget_;
     for (const auto& s : history_) cloned += s.cloned, split += s.split, pruned += s.pruned, heldBack += s.heldBack;
-    const double dataSeconds = firstStampNs_ < 0 ? 0 : double(lastStampNs_ - firstStampNs_) * 1e-9;
     const auto runFields = [&](core::JsonWriter& j) {
         j.field("case", std::string())
             .field("live", true)
@@ -268,22 +264,22 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
             .field("frames_undecodable", uint64_t{undecodable_})
             .field("downscale", options_.downscale)
             .field("budget_s_per_s", options_.budget)
-            .field("data_seconds", dataSeconds)
+            .field("data_seconds", dataSeconds())
             .field("training_seconds", trainingSeconds_)
             .field("growing_seconds", growSeconds_)
             .field("iterations_done", int64_t{state_.iteration})
             .field("iterations_planned", options_.iterations)
             .field("held_out_psnr_before_db", before)
-            .field("held_out_psnr_db", mean(after))
+            .field("held_out_psnr_db", meanOf(after))
             .field("stopped", stopped_);
     };
     if (auto s = writeTrainedMap(dir, {cloud_, state_, heldOut_, after, history_}, runFields, pool); !s.isOk())
         return s;
     spdlog::info("map: {} iterations in {:.0f} s (and {:.0f} s growing the map) over {:.0f} s of data ({:.2f} s/s); "
                  "{} Gaussians ({} from the LiDAR); held-out PSNR {:.2f} dB ({:.2f} untrained); {}/gaussians.ply",
-                 state_.iteration, trainingSeconds_, growSeconds_, dataSeconds,
-                 dataSeconds > 0 ? (trainingSeconds_ + growSeconds_) / dataSeconds : 0.0,
-                 cloud_.size(), gaussiansFromLidar_, mean(after), before, dir);
+                 state_.iteration, trainingSeconds_, growSeconds_, dataSeconds(),
+                 dataSeconds() > 0 ? (trainingSeconds_ + growSeconds_) / dataSeconds() : 0.0,
+                 cloud_.size(), gaussiansFromLidar_, meanOf(after), before, dir);
     if (!stopped_.empty()) return {core::StatusCode::Internal, stopped_ + " (" + dir + " holds that map)"};
     return core::Status::ok();
 }

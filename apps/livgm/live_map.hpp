@@ -55,7 +55,8 @@ class LiveMap {
     // Decodes the camera frames waiting in the queue; false once it is closed and empty.
     bool takeFrames(std::chrono::milliseconds wait);
     // Poses the waiting frames the LIO has passed and adds the points it kept since.
-    void grow(core::WorkerPool& pool);
+    void grow(const LiveLio::Progress& progress, core::WorkerPool& pool);
+    double dataSeconds() const;  // the camera's stamps since the first frame
     bool withinBudget() const;
     void trainABit(core::WorkerPool& pool);
 

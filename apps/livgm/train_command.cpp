@@ -8,19 +8,15 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numeric>
 
 #include "commands.hpp"
-#include "image_files.hpp"
 #include "livgm/core/json_writer.hpp"
 #include "livgm/core/rig_description.hpp"
 #include "livgm/mapping/gaussians/colour_init.hpp"
 #include "livgm/mapping/gaussians/gaussian_ply.hpp"
 #include "livgm/mapping/gaussians/initialisation.hpp"
-#include "livgm/mapping/gaussians/rasterizer.hpp"
 #include "livgm/mapping/gaussians/train_checkpoint.hpp"
 #include "livgm/mapping/gaussians/trainer.hpp"
 #include "livgm/sim/world.hpp"
@@ -52,10 +48,6 @@ struct TrainCommandOptions {
 core::Status invalid(std::string why) { return {core::StatusCode::InvalidInput, std::move(why)}; }
 
 bool knownInit(const std::string& init) { return init == "lidar" || init == "random" || init == "sparse"; }
-
-double mean(const std::vector<double>& v) {
-    return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-}
 
 constexpr float kOutsideMapMarginM = 5;
 
@@ -166,7 +158,7 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
             return invalid("no Gaussian of the map is in view of any training frame: the trajectory and "
                            "points.ply do not belong together (make both with one livgm lio run)");
     }
-    out.before = mean(g::framePsnr(cloud, in.heldOut, pool));
+    out.before = meanOf(g::framePsnr(cloud, in.heldOut, pool));
     out.initial = cloud.size();
     if (!o.resume)
         spdlog::info("train{}: {} Gaussians ({} init, {} coloured from {} frames, {} unseen); {} frames "
@@ -195,7 +187,7 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
     const auto& refined = run.poses;
     out.stopped = run.stopped;
     const auto after = g::framePsnr(cloud, in.heldOut, pool);
-    out.after = mean(after);
+    out.after = meanOf(after);
     out.final = cloud.size();
     for (const auto& s : history) {
         out.cloned += s.cloned, out.split += s.split, out.pruned += s.pruned, out.heldBack += s.heldBack;

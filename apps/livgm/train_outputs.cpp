@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numeric>
 
 #include "image_files.hpp"
 #include "livgm/mapping/gaussians/gaussian_ply.hpp"
@@ -13,6 +14,11 @@
 namespace livgm::apps {
 
 namespace g = mapping::gaussians;
+
+double meanOf(const std::vector<double>& perFrame) {
+    return perFrame.empty() ? 0
+                            : std::accumulate(perFrame.begin(), perFrame.end(), 0.0) / double(perFrame.size());
+}
 
 core::Status writeTrainedMap(const std::string& dir, const TrainedMap& map,
                              const std::function<void(core::JsonWriter&)>& runFields, core::WorkerPool& pool) {

@@ -22,6 +22,9 @@ struct TrainedMap {
     const std::vector<mapping::gaussians::IterationStats>& history;
 };
 
+// The mean of per-frame figures (the held-out PSNR of each frame); 0 for none.
+double meanOf(const std::vector<double>& perFrame);
+
 // Writes the four into `dir`. train_stats.json holds `runFields` (what the run was: its
 // case, counts, times) followed by the renders, the held-out PSNR of each frame and the
 // iterations.
