@@ -135,6 +135,18 @@ LidarInertialOdometry runFrom(const std::vector<core::Message>& messages, double
     return lio;
 }
 
+// A start joined at `from` seconds ends on the truth: ATE under 5 cm and no jump. Prints `how`
+// it started beside its first pose and ATE.
+void expectOnTheTruth(const Trajectory& gt, const LidarInertialOdometry& lio, double from,
+                      const std::string& how) {
+    const auto errors = compareTrajectories(gt, lio.trajectory());
+    ASSERT_TRUE(errors.isOk()) << errors.status().message();
+    std::printf("from %.2f s: %s, first pose %.2f s, ATE %.4f m\n", from, how.c_str(),
+                (lio.trajectory().front().stampNs - gt.front().stampNs) * 1e-9, errors->ateRmseM);
+    EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
+    EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+}
+
 // Issue 11, point 2. Started mid-stride the rig is never still: after the 2 s wait the first
 // scans, registered to each other, give the velocity and gravity. The start is close (its
 // first 3 s: 0.4 cm) and the rest follows (1.2 cm); the 30-start test of the issue is
@@ -178,14 +190,7 @@ TEST(LioStart, AStartWaitsUntilItsScansFixEveryDirection) {
         EXPECT_NE(lio.warnings().bootstrapFailure.find("leaves a direction open"),
                   std::string::npos)
             << lio.warnings().bootstrapFailure;
-        const auto errors = compareTrajectories(gt.value(), lio.trajectory());
-        ASSERT_TRUE(errors.isOk()) << errors.status().message();
-        std::printf("from %.2f s: %lu retries, first pose %.2f s, ATE %.4f m\n", from,
-                    static_cast<unsigned long>(lio.warnings().startRetries),
-                    (lio.trajectory().front().stampNs - gt->front().stampNs) * 1e-9,
-                    errors->ateRmseM);
-        EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
-        EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+        expectOnTheTruth(gt.value(), lio, from, std::to_string(lio.warnings().startRetries) + " retries");
     }
 }
 
@@ -208,13 +213,8 @@ TEST(LioStart, AStartThatMeetsABlankWallBeforeItSettledIsMadeAgainAfterIt) {
         EXPECT_GT(firstPose, from + 3) << "from " << from << " s";
         EXPECT_LT(firstPose, from + 6) << "from " << from << " s";
         EXPECT_EQ(lio.scanStats().front().stampNs, lio.trajectory().front().stampNs);
-        const auto errors = compareTrajectories(gt.value(), lio.trajectory());
-        ASSERT_TRUE(errors.isOk()) << errors.status().message();
-        std::printf("from %.2f s: %lu abandoned (%s), first pose %.2f s, ATE %.4f m\n", from,
-                    static_cast<unsigned long>(w.abandonedStarts), w.abandonedWhy.c_str(), firstPose,
-                    errors->ateRmseM);
-        EXPECT_LT(errors->ateRmseM, 0.05) << "from " << from << " s";
-        EXPECT_LT(largestStep(lio.trajectory()), 0.4) << "from " << from << " s";
+        expectOnTheTruth(gt.value(), lio, from,
+                         std::to_string(w.abandonedStarts) + " abandoned (" + w.abandonedWhy + ")");
     }
 }
 
