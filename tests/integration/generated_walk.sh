@@ -1,4 +1,4 @@
-# Shared by tests/integration/sim_rig_chain.sh and bench/chain_recordings.sh (sourced after
+# Shared by tests/integration/sim_rig_chain.sh (ate) and bench/chain_recordings.sh (sourced after
 # check_lib.sh, with $livgm set): trajectory error, and the reference a recording of
 # hw/rigs/sim.yaml is held against.
 # ate GT EST: the ATE RMSE of EST against GT, in metres.
