@@ -14,7 +14,8 @@ Eigen::Vector3d toEigen(const core::Vector3& v) { return {v.x, v.y, v.z}; }
 // A scan point after undistortion, in the IMU frame at the end of the scan.
 struct ScanPoint {
     Eigen::Vector3d imu;
-    Eigen::Matrix3d cov;  // in the IMU frame
+    Eigen::Matrix3d cov;    // in the IMU frame
+    Eigen::Matrix3d noise;  // the measurement's own share of cov (UncertainPoint::noise)
 };
 
 }  // namespace
@@ -179,7 +180,10 @@ bool LidarInertialOdometry::startFromMotion() {
     const BootstrapResult result = bootstrapFromMotion(
         std::vector<ImuSample>(imu_.begin(), imu_.end()), scans, gravityNorm, bootstrap);
     if (!result.ok) {
-        warnings_.bootstrapFailure = result.why;
+        if (firstBootstrapFailure_.empty()) firstBootstrapFailure_ = result.why;
+        warnings_.bootstrapFailure = result.why == firstBootstrapFailure_
+                                         ? result.why
+                                         : firstBootstrapFailure_ + "; then " + result.why;
         return false;
     }
 
@@ -311,10 +315,11 @@ void LidarInertialOdometry::insertAtInitialPose(const core::PointCloud& scan) {
         if (!point) continue;
         const Eigen::Vector3d& lidar = *point;
         const Eigen::Matrix3d r = x.rotation * config_.imuFromLidar.linear();
-        world.push_back(
-            {x.rotation * (config_.imuFromLidar * lidar) + x.position,
-             r * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
-                 r.transpose()});
+        const Eigen::Matrix3d cov =
+            r * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
+            r.transpose();
+        world.push_back({x.rotation * (config_.imuFromLidar * lidar) + x.position, cov,
+                         cov.cast<float>()});
     }
     map_.insert(world);
     keepPoints(world);
@@ -423,14 +428,15 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
         const Eigen::Vector3d imu = end.rotation.transpose() * (world - end.position);
         const Eigen::Vector3i cell = (imu / config_.downsampleM).array().floor().cast<int>();
         if (!cells.insert(cell).second) continue;
-        Eigen::Matrix3d cov =
+        const Eigen::Matrix3d noise =
             rIl * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
             rIl.transpose();
+        Eigen::Matrix3d cov = noise;
         // The point was moved to the end of the scan with the velocity the filter has: what it
         // does not know of it (much, at a start) the point does not know of its place.
         const double beforeEnd = (endNs - t) * 1e-9;
         cov += beforeEnd * beforeEnd * velocityCovImu;
-        points.push_back({imu, cov});
+        points.push_back({imu, cov, noise});
     }
 
     // World points with their covariance: the point's own and, through the pose's uncertainty,
@@ -445,7 +451,8 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
             const Eigen::Matrix3d j = -x.rotation * skewSymmetric(sp.imu);
             world.push_back({x.rotation * sp.imu + x.position,
                              x.rotation * sp.cov * x.rotation.transpose() +
-                                 j * rotationCov * j.transpose() + positionCov});
+                                 j * rotationCov * j.transpose() + positionCov,
+                             (x.rotation * sp.noise * x.rotation.transpose()).cast<float>()});
         }
         return world;
     };

@@ -95,9 +95,9 @@ std::vector<UncertainPoint> toWorld(const std::vector<TimedImuPoint>& points,
     world.reserve(points.size());
     for (const auto& point : points) {
         const Eigen::Matrix3d j = -rotation * skewSymmetric(point.p);
+        const Eigen::Matrix3d noise = rotation * point.cov * rotation.transpose();
         world.push_back({rotation * point.p + position,
-                         rotation * point.cov * rotation.transpose() + j * rotationCov * j.transpose() +
-                             positionCov});
+                         noise + j * rotationCov * j.transpose() + positionCov, noise.cast<float>()});
     }
     return world;
 }

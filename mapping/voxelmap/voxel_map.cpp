@@ -31,13 +31,27 @@ Plane fitPlane(const std::vector<UncertainPoint>& points, const VoxelMapConfig& 
                bool& planar) {
     const double n = static_cast<double>(points.size());
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
-    for (const auto& p : points) mean += p.p, second += p.p * p.p.transpose();
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero(), noise = Eigen::Matrix3d::Zero();
+    for (const auto& p : points) {
+        mean += p.p, second += p.p * p.p.transpose(), noise += p.noise.cast<double>();
+    }
     mean /= n;
+    // The points' scatter is the surface's own spread plus their noise. A LiDAR's noise lies
+    // along its beams, so on a surface seen obliquely it leans the scatter, and its smallest
+    // eigenvector with it, towards the beam: with 2 cm of range noise about 0.5 degrees on a
+    // 0.5 m patch seen at 60 degrees. A rig turning into new ground sees the new surfaces at
+    // the edge of its view, always from the same side, and the lean came back as a turn of the
+    // map against the gyro (a spurious gyro bias of about 0.0025 rad/s in the circle walk, in
+    // proportion to the range noise, its sign the turn's): the yaw drifted 2-3 degrees a lap.
+    // So the plane's axes come from the scatter without the noise. Its eigenvalues stay those
+    // of the points as they are: the planarity test, the gates and the normal's uncertainty
+    // below must allow for the noise, and were set with it (taking the noise out of them too
+    // gave a worse LIO: courtyard mean 1.4 cm against 1.2, seeds 1-8).
     const Eigen::Matrix3d scatter = second / n - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
-    const Eigen::Vector3d lambda = eig.eigenvalues().cwiseMax(0);  // ascending
-    const Eigen::Matrix3d u = eig.eigenvectors();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(scatter - noise / n);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> asSeen(scatter, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d lambda = asSeen.eigenvalues().cwiseMax(0);  // ascending
+    const Eigen::Matrix3d u = axes.eigenvectors();
 
     Plane plane;
     plane.mean = mean;

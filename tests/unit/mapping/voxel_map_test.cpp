@@ -1,7 +1,10 @@
 #include "livgm/mapping/voxelmap/voxel_map.hpp"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace livgm::mapping {
@@ -109,6 +112,45 @@ TEST(VoxelMap, EachPointIsGivenTheIndexOfThePlaneHoldingIt) {
     EXPECT_NEAR(planes[ids[0]].mean.z(), 0.1, 0.01);
     EXPECT_NEAR(planes[ids[1]].mean.z(), 0.3, 0.01);
     EXPECT_EQ(ids[2], -1);  // no voxel there
+}
+
+// A floor patch seen by beams 60 degrees off its normal, each point moved by noise drawn from
+// its own covariance (2 cm along the beam): plain PCA leans the normal about 0.75 degrees towards
+// the beam on this 0.4 m patch, and a rig that keeps seeing new surfaces from one side turned its map by that lean
+// (voxel_map.cpp). With each point's noise given, the fit takes it out.
+TEST(VoxelMap, APlaneSeenObliquelyKeepsItsNormalWhenThePointsSayHowNoisyTheyAre) {
+    const Eigen::Vector3d beam(std::sin(M_PI / 3), 0, -std::cos(M_PI / 3));
+    const Eigen::Matrix3d noise = lidarPointCovariance(5 * beam, 0.02, 0.05);
+    const Eigen::Matrix3d draw = noise.llt().matrixL();
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(0.05, 0.45);
+    std::normal_distribution<double> n01(0, 1);
+    std::vector<UncertainPoint> told, untold;
+    for (int i = 0; i < 16000; ++i) {
+        const Eigen::Vector3d p = Eigen::Vector3d(u(random), u(random), 0.25) +
+                                  draw * Eigen::Vector3d(n01(random), n01(random), n01(random));
+        told.push_back({p, noise, noise.cast<float>()});
+        untold.push_back({p, noise});
+    }
+    VoxelMapConfig config;
+    config.maxLayer = 0;               // the patch's root voxel is one plane
+    config.maxPointsPerPlane = 20000;  // fitted to every point, so the lean stands out
+    const auto tiltDeg = [&](const std::vector<UncertainPoint>& points) {
+        VoxelMap map(config);
+        map.insert(points);
+        // (A few noisy points fall into the next voxels: the patch's plane is the big one.)
+        const auto planes = map.planes();
+        const auto patch = std::max_element(planes.begin(), planes.end(), [](auto& a, auto& b) {
+            return a.points < b.points;
+        });
+        EXPECT_TRUE(patch != planes.end() && patch->points > 15900);
+        return patch == planes.end() ? 90.0 : std::acos(std::abs(patch->normal.z())) * 180 / M_PI;
+    };
+    const double leaning = tiltDeg(untold), corrected = tiltDeg(told);
+    // Over seeds 7-12: 0.65-0.87 degrees without the noise (0.75 expected of plain PCA over a
+    // 0.4 m patch), 0.02-0.19 with it.
+    EXPECT_GT(leaning, 0.5);
+    EXPECT_LT(corrected, 0.25);
 }
 
 TEST(LidarPointCovariance, RangeNoiseAlongTheBeamBearingNoiseAcrossIt) {

@@ -101,7 +101,10 @@ struct LioWarnings {
     // other; false with movingStart, they were guesses from the IMU alone, and
     // bootstrapFailure says why the scans could not give them.
     bool startedFromScans = false;
-    std::string bootstrapFailure;  // the last: a later try may have started it
+    // The first try's reason and, where it differs, the last's ("...; then ..."): a later try
+    // may have started it. A start that waited for scans and then for scans that fix every
+    // direction says both.
+    std::string bootstrapFailure;
     uint64_t startRetries = 0;     // times the start's window moved on (movingStartRetrySeconds)
     uint64_t abandonedStarts = 0;  // moving starts dropped for a blank scan soon after them
     std::string abandonedWhy;      // the last
@@ -180,6 +183,7 @@ class LidarInertialOdometry {
     int64_t firstImuNs_ = 0;
     int64_t settledAtNs_ = 0;   // after a moving start: when the IMU's own noise applies again
     int64_t abandonableUntilNs_ = 0;  // after a start from motion: see abandonStartWithinSeconds
+    std::string firstBootstrapFailure_;
     size_t stillFrom_ = 0;      // in imu_, before the filter starts: the current still run
     int64_t stillStartNs_ = 0;  // of the run the filter started from
     Trajectory trajectory_;

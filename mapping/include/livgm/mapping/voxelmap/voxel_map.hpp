@@ -30,6 +30,11 @@ struct VoxelKeyHash {
 struct UncertainPoint {
     Eigen::Vector3d p;
     Eigen::Matrix3d cov;
+    // The part of cov that is the point's own measurement noise (range and bearing), which
+    // scatters each point independently of the others; the pose's share of cov moves a whole
+    // scan together and does not. A plane fit takes the mean of it out of the points' scatter
+    // (fitPlane). Zero where unknown.
+    Eigen::Matrix3f noise = Eigen::Matrix3f::Zero();
 };
 
 struct Plane {
