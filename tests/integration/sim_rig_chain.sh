@@ -80,12 +80,11 @@ live=$(ate "$session/gt/trajectory.tum" "$session/map/trajectory.tum")
 echo "ATE: recorded $recorded m (live LIO $live m)"
 # The bound is what the chain's own faults exceed: a walk that left while the Avia was coming up
 # mapped 1.6 m off, and stamps a few milliseconds off fail the truth check above. It is not the
-# issue's 2x of the same walk from `sim world`: on this walk the LIO lands either near 2 cm or
-# near 7-10 cm, depending on the smallest change (on the same recording, --voxel-size 0.45
-# moves 1.8 cm to 7 cm; 0.4 moves 8 cm to 1.7 cm), and 3 of 7 recordings on 2026-12-24 fell in
-# the second mode (4.0, 8.0 and 10.0 cm) where 46 generated walks gave at most 3.0 cm. The data
-# agree with the world (above), so that fragility is the LIO's, open in issue 11;
-# bench/chain_recordings.sh counts the recordings over 2x.
+# issue's 2x of the same walk from `sim world`, which bench/chain_recordings.sh measures: before
+# the voxel map's planes were fitted without the range noise, 3 of 7 recordings on 2026-12-24
+# fell 4-10 cm off (CI failed at 10.0 cm) where generated walks gave at most 3 cm; since, twelve
+# gave 0.9-3.4 cm against 1.8 cm generated, the worst 1.93x: too close to 2x for a test that
+# must not fail by chance.
 check "the recording maps within 20 cm ($recorded m)" holds "$recorded <= 0.20"
 check "the live LIO of the recording gives the offline trajectory's ATE ($live vs $recorded m)" \
     holds "Math.abs($live - $recorded) <= 0.005"
