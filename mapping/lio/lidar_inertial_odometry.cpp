@@ -318,8 +318,7 @@ void LidarInertialOdometry::insertAtInitialPose(const core::PointCloud& scan) {
         const Eigen::Matrix3d cov =
             r * lidarPointCovariance(lidar, config_.rangeSigmaM, config_.bearingSigmaDeg) *
             r.transpose();
-        world.push_back({x.rotation * (config_.imuFromLidar * lidar) + x.position, cov,
-                         cov.cast<float>()});
+        world.push_back({x.rotation * (config_.imuFromLidar * lidar) + x.position, cov, cov});
     }
     map_.insert(world);
     keepPoints(world);
@@ -440,8 +439,10 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
     }
 
     // World points with their covariance: the point's own and, through the pose's uncertainty,
-    // what the pose does not know (wide after an IMU gap, so that the match gates open).
-    const auto toWorld = [&](const NavState& x, bool withPoseUncertainty = true) {
+    // what the pose does not know (wide after an IMU gap, so that the match gates open). Only
+    // the map keeps the measurement's share apart (its plane fits take it out); matching does
+    // not use it, so the filter's iterations leave it zero.
+    const auto toWorld = [&](const NavState& x, bool withPoseUncertainty, bool forTheMap) {
         const StateCov p = withPoseUncertainty ? filter_->covariance() : StateCov::Zero();
         const Eigen::Matrix3d rotationCov = p.block<3, 3>(0, 0);
         const Eigen::Matrix3d positionCov = p.block<3, 3>(3, 3);
@@ -452,7 +453,8 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
             world.push_back({x.rotation * sp.imu + x.position,
                              x.rotation * sp.cov * x.rotation.transpose() +
                                  j * rotationCov * j.transpose() + positionCov,
-                             (x.rotation * sp.noise * x.rotation.transpose()).cast<float>()});
+                             forTheMap ? PointNoise(x.rotation * sp.noise * x.rotation.transpose())
+                                       : PointNoise()});
         }
         return world;
     };
@@ -460,7 +462,7 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
         const auto result = filter_->update(
             [&](const NavState& x) {
                 std::vector<PlaneConstraint> constraints;
-                const auto world = toWorld(x);
+                const auto world = toWorld(x, true, false);
                 for (size_t i = 0; i < world.size(); ++i) {
                     if (const auto m = map_.match(world[i])) {
                         constraints.push_back({points[i].imu, m->normal, m->mean, m->variance});
@@ -490,7 +492,7 @@ void LidarInertialOdometry::processScan(const core::PointCloud& scan, int64_t en
     // Into the map the points go with the pose's uncertainty too (VoxelMap does the same): a
     // plane built while the pose was poorly known must not claim more than it knows. The first
     // scan of an empty map defines the world, so its pose is exact by definition.
-    const auto registered = toWorld(filter_->state(), !mapEmpty_);
+    const auto registered = toWorld(filter_->state(), !mapEmpty_, true);
     map_.insert(registered);
     keepPoints(registered);
     mapEmpty_ = false;

@@ -97,7 +97,7 @@ std::vector<UncertainPoint> toWorld(const std::vector<TimedImuPoint>& points,
         const Eigen::Matrix3d j = -rotation * skewSymmetric(point.p);
         const Eigen::Matrix3d noise = rotation * point.cov * rotation.transpose();
         world.push_back({rotation * point.p + position,
-                         noise + j * rotationCov * j.transpose() + positionCov, noise.cast<float>()});
+                         noise + j * rotationCov * j.transpose() + positionCov, noise});
     }
     return world;
 }

@@ -33,7 +33,8 @@ Plane fitPlane(const std::vector<UncertainPoint>& points, const VoxelMapConfig& 
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     Eigen::Matrix3d second = Eigen::Matrix3d::Zero(), noise = Eigen::Matrix3d::Zero();
     for (const auto& p : points) {
-        mean += p.p, second += p.p * p.p.transpose(), noise += p.noise.cast<double>();
+        mean += p.p, second += p.p * p.p.transpose();
+        p.noise.addTo(noise);
     }
     mean /= n;
     // The points' scatter is the surface's own spread plus their noise. A LiDAR's noise lies

@@ -129,7 +129,7 @@ TEST(VoxelMap, APlaneSeenObliquelyKeepsItsNormalWhenThePointsSayHowNoisyTheyAre)
     for (int i = 0; i < 16000; ++i) {
         const Eigen::Vector3d p = Eigen::Vector3d(u(random), u(random), 0.25) +
                                   draw * Eigen::Vector3d(n01(random), n01(random), n01(random));
-        told.push_back({p, noise, noise.cast<float>()});
+        told.push_back({p, noise, noise});
         untold.push_back({p, noise});
     }
     VoxelMapConfig config;

@@ -26,6 +26,28 @@ struct VoxelKeyHash {
     }
 };
 
+// A point's own measurement noise, a symmetric 3x3 kept as its upper triangle in single
+// precision: the map holds about two million points, and the full float matrix made each 36
+// bytes larger instead of 24 (`bench/lio_speed.sh`: 411 MiB peak without the noise, 495 with
+// the full matrix, 460 with this).
+class PointNoise {
+public:
+    PointNoise() = default;
+    PointNoise(const Eigen::Matrix3d& m)  // NOLINT: a covariance converts as it is
+        : upper_{float(m(0, 0)), float(m(0, 1)), float(m(0, 2)), float(m(1, 1)), float(m(1, 2)),
+                 float(m(2, 2))} {}
+    // Adds this to a sum of matrices (the plane fit's mean noise).
+    void addTo(Eigen::Matrix3d& sum) const {
+        sum(0, 0) += upper_[0], sum(1, 1) += upper_[3], sum(2, 2) += upper_[5];
+        sum(0, 1) += upper_[1], sum(1, 0) += upper_[1];
+        sum(0, 2) += upper_[2], sum(2, 0) += upper_[2];
+        sum(1, 2) += upper_[4], sum(2, 1) += upper_[4];
+    }
+
+private:
+    std::array<float, 6> upper_{};  // xx xy xz yy yz zz
+};
+
 // A point in the world frame with its 3x3 covariance.
 struct UncertainPoint {
     Eigen::Vector3d p;
@@ -34,7 +56,7 @@ struct UncertainPoint {
     // scatters each point independently of the others; the pose's share of cov moves a whole
     // scan together and does not. A plane fit takes the mean of it out of the points' scatter
     // (fitPlane). Zero where unknown.
-    Eigen::Matrix3f noise = Eigen::Matrix3f::Zero();
+    PointNoise noise{};
 };
 
 struct Plane {
