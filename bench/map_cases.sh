@@ -37,13 +37,17 @@ for scene in "${scenes[@]}"; do
             >"$dir.eval_$c.json" 2>"$dir.eval_$c.err"
     done
     echo "$scene (seed $seed, $iterations iterations at 1/$downscale):"
-    printf '  %-4s %10s %10s %10s %9s %8s %9s\n' case interp extrap SSIM Chamfer F@5cm "train s"
+    # The off-walk views by offset too: a sideways or upward step needs the right depths (the
+    # parallax), a pure turn needs none but shows what no training frame saw at the image edge.
+    printf '  %-4s %10s %10s %10s %9s %8s %9s   %s\n' case interp extrap SSIM Chamfer F@5cm "train s" \
+        "extrap by offset: sideways, up, 15 deg left, 15 deg right"
     for c in I II III IV; do
         e=$dir.eval_$c.json t=$session/map/case_$c/train_stats.json
-        printf '  %-4s %7.2f dB %7.2f dB %10.3f %7.3f m %8.3f %9.0f\n' "$c" \
+        printf '  %-4s %7.2f dB %7.2f dB %10.3f %7.3f m %8.3f %9.0f   %s\n' "$c" \
             "$(json 'j.interpolation.psnr_db' <"$e")" "$(json 'j.extrapolation.psnr_db' <"$e")" \
             "$(json 'j.extrapolation.ssim' <"$e")" "$(json 'j.geometry.chamfer_m' <"$e")" \
-            "$(json 'j.geometry.f_score' <"$e")" "$(json 'j.training_seconds' <"$t")"
+            "$(json 'j.geometry.f_score' <"$e")" "$(json 'j.training_seconds' <"$t")" \
+            "$(json "j.extrapolation_by_offset.map(o => o.psnr_db.toFixed(2)).join(' / ')" <"$e")"
     done
     i1=$(json 'j.extrapolation.psnr_db' <"$dir.eval_I.json") i4=$(json 'j.extrapolation.psnr_db' <"$dir.eval_IV.json")
     c1=$(json 'j.geometry.chamfer_m' <"$dir.eval_I.json") c4=$(json 'j.geometry.chamfer_m' <"$dir.eval_IV.json")
