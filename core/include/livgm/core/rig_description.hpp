@@ -45,8 +45,9 @@ struct SimulatedAvia {
     std::string timeSync = "none";  // the timestamps it sends: none | ptp | gps | pps
     SimulatedClock clock;           // of its timestamps with time_sync none
     // Its built-in IMU: none (the exact motion) or bmi088 (the data sheet's white noise, as
-    // `sim world` writes it). none for now: with the noise, recordings of hw/rigs/sim.yaml map
-    // worse than the generated walk, for a reason still to be found (README).
+    // `sim world` writes it). none by default: with the noise, recordings of hw/rigs/sim.yaml
+    // mapped worse than the generated walk until the LIO's plane fit of 2026-12-24; since then
+    // they map as well (README), and the default can follow once more recordings say so.
     std::string imuNoise = "none";
 };
 
