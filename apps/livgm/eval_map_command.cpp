@@ -197,6 +197,9 @@ int evalMap(const EvalMapOptions& o) {
         .field("gaussians", uint64_t{c.size()})
         .field("downscale", o.downscale)
         .field("trajectory_ate_m", errors->ateRmseM);
+    j.key("background").beginArray();  // what the renders show where the map has no Gaussian
+    for (float v : c.background) j.value(double(v));
+    j.endArray();
     const auto summary = [&](const char* key, const std::vector<ViewScore>& v) {
         j.key(key)
             .beginObject()

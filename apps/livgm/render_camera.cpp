@@ -28,8 +28,10 @@ core::Result<RenderCamera> loadRenderCamera(const std::string& path) {
         camera.pinhole.fx = k[0], camera.pinhole.fy = k[1], camera.pinhole.cx = k[2],
         camera.pinhole.cy = k[3];
         const auto poses = map.optionalChoice("poses", {"camera", "optical", "body"}, "camera");
-        const auto background = map.optionalNumbers("background", 3, 0, 1, {0, 0, 0});
-        for (int c = 0; c < 3; ++c) camera.settings.background[size_t(c)] = background[size_t(c)];
+        if (map.has("background")) {
+            const auto background = map.optionalNumbers("background", 3, 0, 1, {0, 0, 0});
+            camera.settings.background = {background[0], background[1], background[2]};
+        }
         camera.settings.nearPlaneM = map.optionalNumber("near_m", 0.001, 1000, 0.2);
         Eigen::Isometry3d bodyFromCamera = Eigen::Isometry3d::Identity();
         if (map.has("extrinsic")) {

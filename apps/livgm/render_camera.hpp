@@ -7,7 +7,7 @@
 //                                   #   as the rig files and sim export), optical (x right,
 //                                   #   y down, z forward) or body (then `extrinsic` is needed)
 //   extrinsic: {translation: [0.05, 0, -0.06], rotation_rpy_deg: [0, 0, 0]}  # body ← camera
-//   background: [0, 0, 0]           # RGB in [0, 1] where no Gaussian is
+//   background: [0, 0, 0]           # RGB in [0, 1] where no Gaussian is (default: the map's own)
 //   near_m: 0.2                     # Gaussians closer than this are not drawn
 #pragma once
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -43,7 +44,26 @@ struct TrainCommandOptions {
     bool refinePoses = false;
     bool resume = false;
     double memoryBudgetMb = 1024;
+    std::string background = "learn";
 };
+
+// --background: learn (from the frames' mean colour), mean (fixed there) or R,G,B (fixed).
+struct BackgroundChoice {
+    bool learn = true;
+    std::optional<std::array<double, 3>> colour;
+};
+
+core::Result<BackgroundChoice> parseBackground(const std::string& text) {
+    if (text == "learn") return BackgroundChoice{true, std::nullopt};
+    if (text == "mean") return BackgroundChoice{false, std::nullopt};
+    std::array<double, 3> colour{};
+    char end = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &colour[0], &colour[1], &colour[2], &end) == 3 &&
+        std::all_of(colour.begin(), colour.end(), [](double c) { return c >= 0 && c <= 1; }))
+        return BackgroundChoice{false, colour};
+    return core::Status(core::StatusCode::InvalidInput,
+                        "--background: '" + text + "' is not learn, mean or R,G,B with each in [0, 1] (e.g. 0,0,0)");
+}
 
 core::Status invalid(std::string why) { return {core::StatusCode::InvalidInput, std::move(why)}; }
 
@@ -173,6 +193,9 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
     to.refinePoses = setup.refinePoses;
     to.densify.enabled = o.densify;
     to.memoryBudgetBytes = size_t(o.memoryBudgetMb * 1024 * 1024);
+    const auto background = parseBackground(o.background);  // checked by train() already
+    to.learnBackground = background->learn;
+    to.background = background->colour;
     const bool tty = isatty(STDERR_FILENO) == 1;
     const auto run = g::trainGaussians(
         cloud, in.training, pool, to,
@@ -282,6 +305,7 @@ int train(const TrainCommandOptions& o, bool initGiven) {
     } else {
         return fail(2, "--case: '" + o.caseName + "' is not one of I, II, III, IV, all");
     }
+    if (auto b = parseBackground(o.background); !b.isOk()) return fail(2, b.status().message());
     if (o.caseName.empty() && !knownInit(o.init))
         return fail(2, "--init: '" + o.init + "' is not one of lidar, random, sparse");
     auto inputs = loadInputs(o, map);
@@ -337,6 +361,11 @@ Command addTrainCommand(CLI::App& app) {
                    "Training memory the map may grow to (parameters, gradients, Adam moments); "
                    "densification stops there")
         ->check(CLI::Range(1.0, 1e6))
+        ->capture_default_str();
+    app.add_option("--background", o->background,
+                   "The colour where no Gaussian is (the sky, what no frame saw): learn (from the frames' "
+                   "mean colour), mean (fixed there) or R,G,B in [0, 1] (fixed; 3DGS renders on 0,0,0). "
+                   "The map keeps it")
         ->capture_default_str();
     app.footer(
         "The trainer: Adam with the 3DGS learning rates and the loss 0.8 L1 + 0.2 D-SSIM on the "

@@ -44,6 +44,9 @@ core::Status writeTrainedMap(const std::string& dir, const TrainedMap& map,
     core::JsonWriter j;
     j.beginObject();
     runFields(j);
+    j.key("background").beginArray();
+    for (float c : map.cloud.background) j.value(double(c));
+    j.endArray();
     j.key("renders").beginArray();
     for (size_t k = 0; k < shown.size(); ++k)
         j.beginObject()

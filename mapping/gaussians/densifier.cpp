@@ -69,6 +69,7 @@ DensifyResult densifyAndPrune(GaussianCloud& cloud, const DensifyStats<float>& s
 
     GaussianCloud out;
     out.shDegree = cloud.shDegree;
+    out.background = cloud.background;
     // Survivors keep their place and optimiser state; a split parent is replaced by its halves.
     for (size_t i = 0; i < n; ++i) {
         if (!keep[i] || (grows[i] && largestScale(cloud, i) > splitAbove)) continue;

@@ -2,6 +2,7 @@
 #include "livgm/mapping/gaussians/gaussian_ply.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -47,11 +48,29 @@ struct Element {
     size_t stride = 0;
 };
 
+// A comment that carries the map's background colour (GaussianCloud::background): viewers
+// skip comments, so the file stays the standard layout.
+constexpr std::string_view kBackgroundComment = "livgm_background";
+
 struct Header {
     Encoding encoding = Encoding::LittleEndian;
     std::vector<Element> elements;
     size_t bodyOffset = 0;
+    std::optional<std::array<float, 3>> background;
 };
+
+// Three finite numbers in [0, 1], or nothing.
+std::optional<std::array<float, 3>> parseColour(const std::vector<std::string_view>& w, size_t first) {
+    if (w.size() != first + 3) return std::nullopt;
+    std::array<float, 3> colour{};
+    for (size_t c = 0; c < 3; ++c) {
+        const auto word = w[first + c];
+        const auto r = std::from_chars(word.data(), word.data() + word.size(), colour[c]);
+        if (r.ec != std::errc() || r.ptr != word.data() + word.size() || !(colour[c] >= 0 && colour[c] <= 1))
+            return std::nullopt;
+    }
+    return colour;
+}
 
 Status invalid(const std::string& name, const std::string& what) {
     return Status(StatusCode::InvalidInput, name + ": " + what);
@@ -92,6 +111,13 @@ Result<Header> parseHeader(std::string_view bytes, const std::string& name) {
         const auto w = words(bytes.substr(at, end - at));
         at = end + 1;
         const std::string where = "header line " + std::to_string(lineNo) + ": ";
+        if (w.size() >= 2 && w[0] == "comment" && w[1] == kBackgroundComment) {
+            header.background = parseColour(w, 2);
+            if (!header.background)
+                return invalid(name, where + "expected 'comment " + std::string(kBackgroundComment) +
+                                         " <r> <g> <b>' with each in [0, 1]");
+            continue;
+        }
         if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
         if (w[0] == "end_header") break;
         if (w[0] == "format") {
@@ -240,6 +266,7 @@ Result<GaussianCloud> parseGaussianPly(std::string_view bytes, const std::string
 
     GaussianCloud cloud;
     cloud.shDegree = degree;
+    if (header.background) cloud.background = *header.background;
     const size_t coefficients = size_t(shCoefficients(degree));
     std::vector<Column> columns;
     auto need = [&](const std::string& property, std::vector<float>* target) -> Status {
@@ -383,6 +410,10 @@ Status writeGaussianPly(const std::string& path, const GaussianCloud& cloud) {
     const int rest = 3 * (k - 1);
     std::string header =
         "ply\nformat binary_little_endian 1.0\ncomment livgm Gaussian map (3DGS layout)\n";
+    char background[96];
+    std::snprintf(background, sizeof background, "comment %s %.9g %.9g %.9g\n", kBackgroundComment.data(),
+                  double(cloud.background[0]), double(cloud.background[1]), double(cloud.background[2]));
+    header += background;
     header += "element vertex " + std::to_string(cloud.size()) + "\n";
     auto property = [&](const std::string& name) { header += "property float " + name + "\n"; };
     for (const char* n : {"x", "y", "z", "nx", "ny", "nz", "f_dc_0", "f_dc_1", "f_dc_2"})

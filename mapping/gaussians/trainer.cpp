@@ -68,10 +68,11 @@ double sceneExtent(const std::vector<Keyframe>& frames) {
 
 void growTrainerState(TrainerState& state, size_t added, int shDegree) {
     // The moments follow trainGaussians' fixed order of its Adams: 3 mean, 3 scale, 4 rotation,
-    // opacity, then the colour with all SH values of a Gaussian together. A group never
+    // opacity, the colour with all SH values of a Gaussian together, then the background. A group never
     // stepped (or cleared by an opacity reset) has none and starts whole later.
     constexpr size_t kColourGroup = 11;
-    for (size_t k = 0; k < state.moments.size(); ++k) {
+    // The background's Adam comes last and has 3 values, whatever the cloud's size.
+    for (size_t k = 0; k < std::min(state.moments.size(), 2 * (kColourGroup + 1)); ++k) {
         auto& m = state.moments[k];
         const size_t stride = k / 2 == kColourGroup ? size_t(3) * shCoefficients(shDegree) : 1;
         if (!m.empty()) m.resize(m.size() + added * stride, 0.0f);
@@ -95,7 +96,7 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
     GaussianCloud gradients;
     std::array<Adam, 3> meanAdam, scaleAdam;
     std::array<Adam, 4> rotationAdam;
-    Adam opacityAdam, colourAdam;
+    Adam opacityAdam, colourAdam, backgroundAdam;
     const double extent = sceneExtent(frames);
     std::mt19937_64 random(options.seed);
     std::vector<size_t> order;
@@ -122,7 +123,7 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
     for (auto& a : meanAdam) adams.push_back(&a);
     for (auto& a : scaleAdam) adams.push_back(&a);
     for (auto& a : rotationAdam) adams.push_back(&a);
-    adams.push_back(&opacityAdam), adams.push_back(&colourAdam);
+    adams.push_back(&opacityAdam), adams.push_back(&colourAdam), adams.push_back(&backgroundAdam);
     int first = 1;
     if (state && state->iteration > 0) {
         first = state->iteration + 1;
@@ -143,6 +144,11 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
         screen = state->screen;
         opacitiesReset = state->opacitiesReset;
     }
+    if (first == 1) {
+        const auto start = options.background ? *options.background : meanColour(frames);
+        for (size_t c = 0; c < 3; ++c) cloud.background[c] = float(std::clamp(start[c], 0.0, 1.0));
+    }
+    std::vector<float> background(3), backgroundGradient(3);
     const int last = options.stopAfter > 0 ? std::min(options.stopAfter, options.iterations) : options.iterations;
     int it = first;
     for (; it <= last; ++it) {
@@ -156,7 +162,6 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
         const Keyframe& frame = frames[index];
         order.pop_back();
         RenderSettings settings;
-        settings.background = options.background;
         settings.shDegree = std::min(cloud.shDegree, (it - 1) / std::max(options.shIncreaseEvery, 1));
         const auto& image = raster.forward(cloud, frame.camera, poses[index], settings);
         const size_t n = image.colour.size();
@@ -181,16 +186,27 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
                 for (size_t k = 0; k < n; ++k) lossGradient[k] -= float(lambda) * ssimGrad[k];
             }
         }
+        if (options.learnBackground) {
+            // The background shows through what transmittance is left: ∂C/∂background = 1 − alpha.
+            for (size_t c = 0; c < 3; ++c) {
+                double sum = 0;
+                const float* g = lossGradient.data() + c * image.alpha.size();
+                for (size_t p = 0; p < image.alpha.size(); ++p) sum += double(g[p]) * (1.0 - image.alpha[p]);
+                backgroundGradient[c] = float(sum);
+            }
+        }
         raster.backward({lossGradient.data()}, gradients, options.refinePoses ? &poseGradient : nullptr,
                         densifying && it <= densifyLast ? &screen : nullptr);
         // A value that is not finite would spread through Adam into every parameter it
         // touches: stop here, before any step, and say where it came from.
-        if (!std::isfinite(loss) || !allFinite(gradients) || !poseGradient.allFinite()) {
+        if (!std::isfinite(loss) || !allFinite(gradients) || !poseGradient.allFinite() ||
+            !allFinite(backgroundGradient)) {
             const auto badGradient = firstNonFinite(gradients);
             const auto badValue = firstNonFinite(cloud);
             run.stopped = "iteration " + std::to_string(it) + ": " +
                           (!std::isfinite(loss) ? std::string("the loss") :
                            badGradient          ? "the gradient of " + *badGradient :
+                           !allFinite(backgroundGradient) ? std::string("the background's gradient") :
                                                   std::string("the pose gradient of frame ") + std::to_string(index)) +
                           " is not finite" +
                           (badValue ? "; " + *badValue + " is not finite" : std::string()) +
@@ -225,6 +241,11 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
             const size_t stride = size_t(3) * cloud.coefficients();
             colourAdam.step(cloud.sh, gradients.sh, options.colourLr, it,
                             [stride](size_t i) { return i % stride < 3 ? 1.0f : 0.05f; });
+        }
+        if (options.learnBackground) {
+            std::copy(cloud.background.begin(), cloud.background.end(), background.begin());
+            backgroundAdam.step(background, backgroundGradient, options.backgroundLr, it);
+            for (size_t c = 0; c < 3; ++c) cloud.background[c] = std::clamp(background[c], 0.0f, 1.0f);
         }
         IterationStats s;
         if (densifying && it <= densifyLast) {
@@ -269,20 +290,31 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
     return run;
 }
 
-std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyframe>& frames,
-                              core::WorkerPool& pool, const std::array<double, 3>& background) {
+std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyframe>& frames, core::WorkerPool& pool) {
     Rasterizer raster(pool);
     std::vector<double> out;
     for (const auto& f : frames) {
-        RenderSettings settings;
-        settings.background = background;
-        const auto& image = raster.forward(cloud, f.camera, f.pose, settings);
+        const auto& image = raster.forward(cloud, f.camera, f.pose, {});
         FloatImage a{f.camera.width, f.camera.height, 3, image.colour}, b{f.camera.width, f.camera.height, 3, f.rgb};
         for (auto& v : a.data) v = std::clamp(v, 0.0f, 1.0f);
         const auto p = psnr(a, b);
         out.push_back(p.isOk() ? p.value() : 0.0);
     }
     return out;
+}
+
+std::array<double, 3> meanColour(const std::vector<Keyframe>& frames) {
+    std::array<double, 3> sum{0, 0, 0};
+    double pixels = 0;
+    for (const auto& f : frames) {
+        const size_t plane = size_t(f.camera.width) * size_t(f.camera.height);
+        if (f.rgb.size() != 3 * plane) continue;
+        for (size_t c = 0; c < 3; ++c)
+            sum[c] += std::accumulate(f.rgb.begin() + c * plane, f.rgb.begin() + (c + 1) * plane, 0.0);
+        pixels += double(plane);
+    }
+    for (auto& v : sum) v = pixels > 0 ? v / pixels : 0.0;
+    return sum;
 }
 
 }  // namespace livgm::mapping::gaussians

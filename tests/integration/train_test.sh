@@ -26,6 +26,10 @@ echo "held-out PSNR $before dB at the start, $after dB after 300 iterations ($(j
 check "the held-out frames render above 22 dB ($after)" holds "$after > 22"
 check "training raised the held-out PSNR by more than 8 dB ($before -> $after)" holds "$after > $before + 8"
 check "gaussians.ply is a 3DGS PLY" bash -c "head -c 300 '$session/map/gaussians.ply' | grep -q 'property float f_dc_0'"
+background=$(json 'j.background.join(" ")' <"$stats")
+check "the map learnt its background, not 3DGS's black ($background)" holds "$(json 'j.background.every(c => c > 0.05 && c < 0.95)' <"$stats")"
+check "gaussians.ply carries the background in a comment" \
+    bash -c "head -c 300 '$session/map/gaussians.ply' | grep -q '^comment livgm_background [0-9.]* [0-9.]* [0-9.]*\$'"
 
 # livgm eval map: the trained map's held-out and off-walk views against the synthetic world's
 # own images, its geometry against gt/structure.ply, and a page a browser draws without errors.
@@ -42,6 +46,8 @@ check "the off-walk views resemble the truth (PSNR $(ev 'j.extrapolation.psnr_db
     holds "$(ev 'j.extrapolation.psnr_db > 15 && j.extrapolation.ssim > 0.5')"
 check "the Gaussians lie on the true surfaces (Chamfer $(ev 'j.geometry.chamfer_m') m < 0.3, F-score@5cm $(ev 'j.geometry.f_score') > 0.2)" \
     holds "$(ev 'j.geometry.chamfer_m < 0.3 && j.geometry.f_score > 0.2 && j.geometry.emd_m > 0')"
+check "eval map drew on the map's background ($(ev 'j.background.join(" ")') vs $background)" \
+    holds "$(ev "j.background.every((c, i) => Math.abs(c - [${background// /,}][i]) < 1e-6)")"
 check "report.json on disk is what --json printed" bash -c "diff -q <(node -e 'console.log(JSON.stringify(JSON.parse(require(\"fs\").readFileSync(0))))' <'$session/map/report.json') <(node -e 'console.log(JSON.stringify(JSON.parse(require(\"fs\").readFileSync(0))))' <'$work/eval.json')"
 node "$src/tests/interop/open_report.mjs" "$session/map/report.html" "$work/map_report.png" >"$work/map_open.out" 2>&1
 rc=$?
@@ -94,6 +100,10 @@ check "--case with --init is exit 2, the case chooses the start ($(cat "$work/bo
 "$livgm" train "$session" --init nothing >/dev/null 2>"$work/bad.err"
 rc=$?
 check "an unknown --init is exit 2 ($(cat "$work/bad.err"))" test $rc -eq 2
+"$livgm" train "$session" --background 0.5,1.5,0 >/dev/null 2>"$work/badbg.err"
+rc=$?
+check "a --background outside [0, 1] is exit 2 and says what it takes ($(cat "$work/badbg.err"))" \
+    bash -c "test $rc -eq 2 && grep -q 'learn, mean or R,G,B' '$work/badbg.err'"
 sed 's/^cameras:.*$/cameras: []/' "$session/rig.yaml" | awk '/^cameras: \[\]/{print; skip=1; next} skip && /^[a-z]/{skip=0} !skip' >"$work/nocam.yaml"
 mkdir -p "$work/nocam" && cp "$work/nocam.yaml" "$work/nocam/rig.yaml"
 "$livgm" train "$work/nocam" >/dev/null 2>"$work/nocam.err"

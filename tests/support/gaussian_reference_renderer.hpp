@@ -75,6 +75,9 @@ inline ReferenceImage renderReference(const mapping::gaussians::GaussianCloudT<d
     std::vector<Splat> splats;
     const int degree =
         settings.shDegree < 0 ? cloud.shDegree : std::min(settings.shDegree, cloud.shDegree);
+    const std::array<double, 3> background =
+        settings.background ? *settings.background
+                            : std::array<double, 3>{cloud.background[0], cloud.background[1], cloud.background[2]};
     const Eigen::Vector3d centre = -pose.rotation.transpose() * pose.translation;
     for (size_t i = 0; i < cloud.size(); ++i) {
         const Eigen::Vector3d mean(cloud.mean[0][i], cloud.mean[1][i], cloud.mean[2][i]);
@@ -140,7 +143,7 @@ inline ReferenceImage renderReference(const mapping::gaussians::GaussianCloudT<d
             }
             for (int ch = 0; ch < 3; ++ch) {
                 image.colour[ch * pixels + at] =
-                    colour[ch] + transmittance * settings.background[ch];
+                    colour[ch] + transmittance * background[ch];
             }
             image.alpha[at] = 1 - transmittance;
         }

@@ -40,11 +40,13 @@ void expectSameCloud(const GaussianCloud& a, const GaussianCloud& b) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(a.rotation[k], b.rotation[k]);
     EXPECT_EQ(a.opacityLogit, b.opacityLogit);
     EXPECT_EQ(a.sh, b.sh);
+    EXPECT_EQ(a.background, b.background);
 }
 
 TEST(GaussianPly, OurFilesReadBackBitForBitAtEveryShDegree) {
     for (int degree = 0; degree <= 3; ++degree) {
-        const auto cloud = sampleCloud(degree);
+        auto cloud = sampleCloud(degree);
+        cloud.background = {0.1f, 0.45f + 0.1f * float(degree), 1.0f / 3};  // the map's own, in a comment
         const auto path = tempPath("round_trip.ply");
         ASSERT_TRUE(writeGaussianPly(path, cloud).isOk());
         const auto back = readGaussianPly(path);
@@ -204,6 +206,15 @@ TEST(GaussianPly, BadFilesGetErrorsThatSayWhatIsWrong) {
               std::string::npos);
     EXPECT_NE(messageOf("ply\nelement vertex 0\nend_header\n").find("no 'format' line"),
               std::string::npos);
+    // Our background comment must hold a colour; other tools' comments are anyone's text.
+    auto withComment = [&](const std::string& comment) {
+        auto h = header("binary_little_endian", kDegree0, 2);
+        return messageOf(h.insert(h.find("element"), "comment " + comment + "\n") + validBody(2));
+    };
+    EXPECT_EQ(withComment("background is the sky"), "(accepted)");
+    EXPECT_EQ(withComment("livgm_background 0.2 0.3 1"), "(accepted)");
+    for (const char* bad : {"livgm_background 0.2 0.3", "livgm_background 0.2 0.3 1.5", "livgm_background red 0 0"})
+        EXPECT_NE(withComment(bad).find("expected 'comment livgm_background <r> <g> <b>'"), std::string::npos) << bad;
     EXPECT_NE(readGaussianPly("/nonexistent/map.ply")
                   .status()
                   .message()

@@ -82,6 +82,40 @@ TEST(Trainer, LearnsTheFramesBackFromGreyAndFaint) {
     EXPECT_GT(after, 25);
 }
 
+// The wall fills the middle third of each frame; the rest is a sky no Gaussian covers. On 3DGS's
+// fixed black background a map can only paint the sky with Gaussians it does not have; a learnt
+// one finds the sky's colour, from the frames' mean colour where a fresh run starts.
+TEST(Trainer, LearnsTheColourOfWhatNoGaussianCovers) {
+    core::WorkerPool pool(2);
+    Scene s = stripes(pool);
+    const std::array<float, 3> sky{0.55f, 0.7f, 0.95f};
+    s.truth.background = sky;
+    Rasterizer raster(pool);
+    for (auto& f : s.frames) f.rgb = raster.forward(s.truth, f.camera, f.pose, {}).colour;
+    TrainOptions o;
+    o.iterations = 300;
+    o.densify.enabled = false;
+    GaussianCloud learnt = disturbed(s.truth), black = disturbed(s.truth), mean = disturbed(s.truth);
+    learnt.background = black.background = mean.background = {0, 0, 0};
+    trainGaussians(learnt, {s.frames[0], s.frames[2]}, pool, o);
+    TrainOptions fixedBlack = o;
+    fixedBlack.learnBackground = false;
+    fixedBlack.background = std::array<double, 3>{0, 0, 0};
+    trainGaussians(black, {s.frames[0], s.frames[2]}, pool, fixedBlack);
+    TrainOptions fixedMean = fixedBlack;
+    fixedMean.background.reset();
+    trainGaussians(mean, {s.frames[0], s.frames[2]}, pool, fixedMean);
+    for (size_t c = 0; c < 3; ++c) {
+        EXPECT_NEAR(learnt.background[c], sky[c], 0.02) << "channel " << c;
+        EXPECT_EQ(black.background[c], 0.0f);
+        EXPECT_FLOAT_EQ(mean.background[c], float(meanColour({s.frames[0], s.frames[2]})[c]));
+    }
+    const double withSky = framePsnr(learnt, s.frames, pool)[1], onBlack = framePsnr(black, s.frames, pool)[1];
+    std::printf("held-out PSNR with the learnt background %.1f dB, on black %.1f dB\n", withSky, onBlack);
+    EXPECT_GT(withSky, 25);
+    EXPECT_GT(withSky, onBlack + 5);
+}
+
 TEST(Trainer, MovesOnlyTheGroupsItIsToldToAndRepeatsExactly) {
     core::WorkerPool pool(2);
     const Scene s = stripes(pool);
@@ -220,6 +254,7 @@ TEST(Trainer, ACheckpointedRunGoesOnExactlyWhereItStopped) {
     EXPECT_EQ(resumed.mean[0], straight.mean[0]);
     EXPECT_EQ(resumed.sh, straight.sh);
     EXPECT_EQ(resumed.opacityLogit, straight.opacityLogit);
+    EXPECT_EQ(resumed.background, straight.background);
     for (size_t i = 0; i < s.frames.size(); ++i) EXPECT_EQ(secondHalf.poses[i].translation, whole.poses[i].translation);
 
     // A checkpoint of another map, or a damaged one, is refused with the reason.
@@ -259,7 +294,11 @@ TEST(Trainer, GaussiansThatJoinDuringTrainingStartFreshAndTheOthersKeepTheirMome
     cloud.append(all, half);
     growTrainerState(state, all.size() - half, cloud.shDegree);
     ASSERT_EQ(state.moments.size(), momentsBefore.size());
-    for (size_t k = 0; k < state.moments.size(); ++k) {
+    // The last two are the background's: three values whatever the cloud's size, kept as they were.
+    ASSERT_EQ(state.moments.size(), 26u);
+    for (size_t k = 24; k < 26; ++k) EXPECT_EQ(state.moments[k], momentsBefore[k]) << "moment vector " << k;
+    ASSERT_EQ(state.moments[24].size(), 3u);
+    for (size_t k = 0; k < 24; ++k) {
         const size_t stride = k / 2 == 11 ? size_t(3) * cloud.coefficients() : 1;
         if (momentsBefore[k].empty()) continue;
         ASSERT_EQ(state.moments[k].size(), cloud.size() * stride) << "moment vector " << k;

@@ -25,6 +25,9 @@ struct GaussianCloudT {
     // shCoefficients(shDegree) × 3 per Gaussian: coefficient-major, channel fastest
     // (k0.r k0.g k0.b k1.r ...), so one Gaussian's colour is one contiguous read.
     std::vector<Scalar> sh;
+    // Linear RGB where no Gaussian covers a pixel: what no sensor saw (the sky, what lies
+    // beyond the walk's views). Part of the map, as the trainer learns it; black by default.
+    std::array<Scalar, 3> background{0, 0, 0};
 
     size_t size() const { return opacityLogit.size(); }
     int coefficients() const { return shCoefficients(shDegree); }

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "livgm/core/worker_pool.hpp"
@@ -28,7 +29,8 @@ struct Splats;
 }
 
 struct RenderSettings {
-    std::array<double, 3> background{0, 0, 0};
+    // Where no Gaussian is: this colour when given, else the cloud's own background.
+    std::optional<std::array<double, 3>> background;
     double nearPlaneM = 0.2;  // Gaussians whose centre is closer are culled (3DGS uses 0.2)
     double lowPassPx = 0.3;   // added to the 2D covariance's diagonal: every splat ≥ ~1 px
     int shDegree = -1;        // active SH degree (the trainer's schedule); -1: the cloud's
@@ -106,7 +108,7 @@ class RasterizerT {
     PinholeCamera camera_;
     CameraPoseT<Scalar> pose_;
     RenderSettings settings_;
-    std::array<Scalar, 3> background_{};  // settings_.background in Scalar, for the kernels
+    std::array<Scalar, 3> background_{};  // the background this render uses, for the kernels
     int shDegree_ = 0;
     int tilesX_ = 0, tilesY_ = 0;
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,13 @@ struct TrainOptions {
     // (higher bands / 20), opacity 0.05, scale 5e-3, rotation 1e-3.
     double positionLr = 1.6e-4, positionLrFinal = 1.6e-6;
     double colourLr = 2.5e-3, opacityLr = 0.05, scaleLr = 5e-3, rotationLr = 1e-3;
-    std::array<double, 3> background{0, 0, 0};
+    // The map's background (GaussianCloud::background), set at a fresh start: this colour, or
+    // the training frames' mean colour; then learnt with the map (Adam on its three values)
+    // unless learnBackground is off. A fixed black one is 3DGS's default, which renders what no
+    // frame covered (the sky, a view turned past the walk's) as black.
+    std::optional<std::array<double, 3>> background;
+    bool learnBackground = true;
+    double backgroundLr = 1e-3;
     DensifyOptions densify;
     // Refine each frame's pose with the photometric gradient (the paper's Case IV): Adam per
     // frame on a left tangent step, the rotation in radians and the translation in metres per
@@ -90,9 +97,12 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
                         const std::function<void(const IterationStats&)>& onIteration = {},
                         TrainerState* state = nullptr);
 
-// PSNR of the cloud rendered at each frame against the frame (colours clamped to [0, 1]).
-std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyframe>& frames,
-                              core::WorkerPool& pool, const std::array<double, 3>& background = {0, 0, 0});
+// PSNR of the cloud rendered at each frame against the frame (colours clamped to [0, 1]), on
+// the cloud's background.
+std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyframe>& frames, core::WorkerPool& pool);
+
+// Each channel's mean over every pixel of the frames: a fresh map's background.
+std::array<double, 3> meanColour(const std::vector<Keyframe>& frames);
 
 // 1.1 × the largest distance of a camera centre from their mean: what 3DGS scales the position
 // learning rate by.
