@@ -30,6 +30,7 @@
 #include "map_report_page.hpp"
 #include "scene_of_session.hpp"
 #include "text_output.hpp"
+#include "train_outputs.hpp"
 
 namespace livgm::apps {
 namespace {
@@ -197,9 +198,7 @@ int evalMap(const EvalMapOptions& o) {
         .field("gaussians", uint64_t{c.size()})
         .field("downscale", o.downscale)
         .field("trajectory_ate_m", errors->ateRmseM);
-    j.key("background").beginArray();  // what the renders show where the map has no Gaussian
-    for (float v : c.background) j.value(double(v));
-    j.endArray();
+    writeBackgroundField(j, c);
     const auto summary = [&](const char* key, const std::vector<ViewScore>& v) {
         j.key(key)
             .beginObject()

@@ -29,7 +29,7 @@ core::Result<RenderCamera> loadRenderCamera(const std::string& path) {
         camera.pinhole.cy = k[3];
         const auto poses = map.optionalChoice("poses", {"camera", "optical", "body"}, "camera");
         if (map.has("background")) {
-            const auto background = map.optionalNumbers("background", 3, 0, 1, {0, 0, 0});
+            const auto background = map.requiredNumbers("background", 3, 0, 1);
             camera.settings.background = {background[0], background[1], background[2]};
         }
         camera.settings.nearPlaneM = map.optionalNumber("near_m", 0.001, 1000, 0.2);

@@ -147,7 +147,8 @@ struct CaseOutcome {
 // One training run into `dir`: gaussians.ply, three held-out renders beside their frames, and
 // train_stats.json.
 core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOptions& o, const TrainCase& setup,
-                                    const std::string& dir, core::WorkerPool& pool) {
+                                    const BackgroundChoice& background, const std::string& dir,
+                                    core::WorkerPool& pool) {
     CaseOutcome out;
     out.setup = setup;
     g::GaussianCloud cloud;
@@ -193,9 +194,8 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
     to.refinePoses = setup.refinePoses;
     to.densify.enabled = o.densify;
     to.memoryBudgetBytes = size_t(o.memoryBudgetMb * 1024 * 1024);
-    const auto background = parseBackground(o.background);  // checked by train() already
-    to.learnBackground = background->learn;
-    to.background = background->colour;
+    to.learnBackground = background.learn;
+    to.background = background.colour;
     const bool tty = isatty(STDERR_FILENO) == 1;
     const auto run = g::trainGaussians(
         cloud, in.training, pool, to,
@@ -305,7 +305,8 @@ int train(const TrainCommandOptions& o, bool initGiven) {
     } else {
         return fail(2, "--case: '" + o.caseName + "' is not one of I, II, III, IV, all");
     }
-    if (auto b = parseBackground(o.background); !b.isOk()) return fail(2, b.status().message());
+    const auto background = parseBackground(o.background);
+    if (!background.isOk()) return fail(2, background.status().message());
     if (o.caseName.empty() && !knownInit(o.init))
         return fail(2, "--init: '" + o.init + "' is not one of lidar, random, sparse");
     auto inputs = loadInputs(o, map);
@@ -314,7 +315,7 @@ int train(const TrainCommandOptions& o, bool initGiven) {
     std::vector<CaseOutcome> outcomes;
     for (const auto& run : runs) {
         const std::string dir = o.caseName == "all" ? map + "/case_" + run.name : map;
-        auto outcome = trainInto(inputs.value(), o, run, dir, pool);
+        auto outcome = trainInto(inputs.value(), o, run, background.value(), dir, pool);
         if (!outcome.isOk())
             return fail(outcome.status().code() == core::StatusCode::InvalidInput ? 2 : 1, outcome.status().message());
         // The map of the last good iteration is written; the run still fails, and says why.

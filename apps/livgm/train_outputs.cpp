@@ -15,6 +15,12 @@ namespace livgm::apps {
 
 namespace g = mapping::gaussians;
 
+void writeBackgroundField(core::JsonWriter& j, const g::GaussianCloud& cloud) {
+    j.key("background").beginArray();
+    for (float c : cloud.background) j.value(double(c));
+    j.endArray();
+}
+
 double meanOf(const std::vector<double>& perFrame) {
     return perFrame.empty() ? 0
                             : std::accumulate(perFrame.begin(), perFrame.end(), 0.0) / double(perFrame.size());
@@ -44,9 +50,7 @@ core::Status writeTrainedMap(const std::string& dir, const TrainedMap& map,
     core::JsonWriter j;
     j.beginObject();
     runFields(j);
-    j.key("background").beginArray();
-    for (float c : map.cloud.background) j.value(double(c));
-    j.endArray();
+    writeBackgroundField(j, map.cloud);
     j.key("renders").beginArray();
     for (size_t k = 0; k < shown.size(); ++k)
         j.beginObject()

@@ -22,6 +22,10 @@ struct TrainedMap {
     const std::vector<mapping::gaussians::IterationStats>& history;
 };
 
+// "background": [r, g, b], the map's colour where no Gaussian is, into an open JSON object:
+// train_stats.json and eval map's report.json both say what their renders were drawn on.
+void writeBackgroundField(core::JsonWriter& j, const mapping::gaussians::GaussianCloud& cloud);
+
 // The mean of per-frame figures (the held-out PSNR of each frame); 0 for none.
 double meanOf(const std::vector<double>& perFrame);
 

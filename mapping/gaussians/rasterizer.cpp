@@ -91,8 +91,8 @@ const RenderedImage<Scalar>& RasterizerT<Scalar>::forward(const GaussianCloudT<S
     camera_ = camera;
     pose_ = pose;
     settings_ = settings;
-    for (int c = 0; c < 3; ++c)
-        background_[size_t(c)] = settings.background ? Scalar((*settings.background)[size_t(c)]) : cloud.background[size_t(c)];
+    for (size_t c = 0; c < 3; ++c)
+        background_[c] = settings.background ? Scalar((*settings.background)[c]) : cloud.background[c];
     shDegree_ =
         settings.shDegree < 0 ? cloud.shDegree : std::min(settings.shDegree, cloud.shDegree);
     tilesX_ = (camera.width + kTileSize - 1) / kTileSize;
