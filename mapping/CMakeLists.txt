@@ -13,6 +13,7 @@ add_library(livgm_mapping STATIC
     gaussians/trainer.cpp
     gaussians/densifier.cpp
     gaussians/train_checkpoint.cpp
+    gaussians/vision_points.cpp
     gaussians/rasterizer.cpp
     log/session_reader.cpp
     lio/ieskf.cpp

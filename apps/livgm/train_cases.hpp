@@ -11,7 +11,7 @@ namespace livgm::apps {
 
 struct TrainCase {
     std::string name;         // I, II, III, IV
-    std::string init;         // lidar or sparse (the vision-only stand-in)
+    std::string init;         // lidar or vision (structure from motion's points)
     bool positions = true;    // Gaussian means (and with them structure control)
     bool shape = true;        // scales and rotations
     bool refinePoses = false;

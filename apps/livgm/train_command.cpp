@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include "livgm/mapping/gaussians/initialisation.hpp"
 #include "livgm/mapping/gaussians/train_checkpoint.hpp"
 #include "livgm/mapping/gaussians/trainer.hpp"
+#include "livgm/mapping/gaussians/vision_points.hpp"
 #include "livgm/sim/world.hpp"
 #include "text_output.hpp"
 #include "train_cases.hpp"
@@ -67,17 +69,50 @@ core::Result<BackgroundChoice> parseBackground(const std::string& text) {
 
 core::Status invalid(std::string why) { return {core::StatusCode::InvalidInput, std::move(why)}; }
 
-bool knownInit(const std::string& init) { return init == "lidar" || init == "random" || init == "sparse"; }
+bool knownInit(const std::string& init) {
+    return init == "lidar" || init == "vision" || init == "random" || init == "sparse";
+}
+constexpr const char* kInits = "lidar, vision, random, sparse";
 
 constexpr float kOutsideMapMarginM = 5;
 
 struct TrainInputs {
     g::PlanePoints points;
     std::vector<g::Keyframe> training, heldOut;
+    g::VisionPoints visionPoints;  // when a run starts from them
 };
 
+// Structure from motion's frames: at most half the full size (pixel matching fixes depth, so
+// finer than training), and about 300 of them over the session, as SfM users thin a video.
+constexpr int kVisionDownscale = 2;
+constexpr double kVisionFrames = 300;
+
+core::Result<g::VisionPoints> visionStart(const TrainCommandOptions& o, const core::CameraDescription& camera,
+                                                       const mapping::Trajectory& trajectory) {
+    const double seconds = double(trajectory.back().stampNs - trajectory.front().stampNs) * 1e-9;
+    g::KeyframeOptions ko;
+    ko.downscale = std::min(o.downscale, kVisionDownscale);
+    ko.every = std::max(1, int(std::ceil(seconds * camera.rateHz / kVisionFrames)));
+    auto load = g::loadKeyframes(o.session, camera, sim::toIsometry(camera.extrinsic), trajectory, ko);
+    if (!load.isOk()) return load.status();
+    core::WorkerPool pool(o.threads);
+    g::VisionPointsOptions vo;
+    vo.seed = o.seed;
+    g::VisionPointsStats stats;
+    auto points = g::visionPoints(load->frames, vo, pool, &stats);
+    spdlog::info("train: vision-only start from {} frames at 1/{}: {} corners, {} matched in two more frames, "
+                 "{} triangulated; {} kept",
+                 stats.referenceFrames, ko.downscale, stats.corners, stats.matched, stats.triangulated,
+                 points.positions.size());
+    if (points.positions.empty())
+        return invalid("the camera frames gave no point for a vision-only start (too little texture or "
+                       "parallax: the rig stood still or looked at blank walls); start from the LiDAR's points instead "
+                       "(--init lidar, or cases II to IV)");
+    return points;
+}
+
 // Everything a run reads from the session; each failure says what to run or pass instead.
-core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::string& map) {
+core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::string& map, bool needVision) {
     auto rig = core::loadRigDescription(o.session + "/rig.yaml");
     if (!rig.isOk()) return invalid(rig.status().message() + " (pass a session folder)");
     if (rig->cameras.empty()) return invalid(o.session + "/rig.yaml has no camera to train on");
@@ -98,6 +133,11 @@ core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::st
     if (!load.isOk()) return load.status();
     TrainInputs in;
     in.points = std::move(points.value());
+    if (needVision) {
+        auto vision = visionStart(o, camera, trajectory.value());
+        if (!vision.isOk()) return vision.status();
+        in.visionPoints = std::move(vision).value();
+    }
     // A handheld rig is always inside what its LiDAR saw: a frame posed well outside the
     // points' bounds has a pose that does not belong to this map.
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
@@ -126,10 +166,11 @@ core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::st
     return in;
 }
 
-core::Result<g::GaussianCloud> initialCloud(const g::PlanePoints& points, const std::string& init, uint64_t seed) {
+core::Result<g::GaussianCloud> initialCloud(const TrainInputs& in, const std::string& init, uint64_t seed) {
+    const auto& points = in.points;
     if (init == "lidar") return g::gaussiansFromPlanePoints(points);
-    if (!knownInit(init))
-        return invalid("--init: '" + init + "' is not one of lidar, random, sparse");
+    if (init == "vision") return g::gaussiansAtPoints(in.visionPoints.positions, in.visionPoints.colours);
+    if (!knownInit(init)) return invalid("--init: '" + init + "' is not one of " + kInits);
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
     for (const auto& p : points.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     return init == "random" ? g::randomGaussians(lo, hi, points.points.size(), seed)
@@ -171,10 +212,15 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
                            " already: pass a larger --iterations to train on");
         spdlog::info("train: resuming {} Gaussians at iteration {} of {}", cloud.size(), state.iteration, o.iterations);
     } else {
-        auto start = initialCloud(in.points, setup.init, o.seed);
+        auto start = initialCloud(in, setup.init, o.seed);
         if (!start.isOk()) return start.status();
         cloud = std::move(start.value());
-        colours = g::colourFromKeyframes(cloud, in.training, pool);
+        // Structure from motion's points come with the colours the frames saw at them; the
+        // others are coloured from the frames where the map's own depth shows them.
+        if (setup.init == "vision")
+            colours.coloured = cloud.size();
+        else
+            colours = g::colourFromKeyframes(cloud, in.training, pool);
         if (colours.coloured == 0)
             return invalid("no Gaussian of the map is in view of any training frame: the trajectory and "
                            "points.ply do not belong together (make both with one livgm lio run)");
@@ -308,8 +354,10 @@ int train(const TrainCommandOptions& o, bool initGiven) {
     const auto background = parseBackground(o.background);
     if (!background.isOk()) return fail(2, background.status().message());
     if (o.caseName.empty() && !knownInit(o.init))
-        return fail(2, "--init: '" + o.init + "' is not one of lidar, random, sparse");
-    auto inputs = loadInputs(o, map);
+        return fail(2, "--init: '" + o.init + "' is not one of " + kInits);
+    const bool needVision =
+        !o.resume && std::any_of(runs.begin(), runs.end(), [](const TrainCase& c) { return c.init == "vision"; });
+    auto inputs = loadInputs(o, map, needVision);
     if (!inputs.isOk()) return fail(2, inputs.status().message());
     core::WorkerPool pool(o.threads);
     std::vector<CaseOutcome> outcomes;
@@ -337,7 +385,8 @@ Command addTrainCommand(CLI::App& app) {
     app.add_option("session", o->session, "A session folder mapped by livgm lio")->required();
     app.add_option("--out", o->out, "Map folder (default SESSION/map): reads trajectory.tum and points.ply there");
     auto* init = app.add_option("--init", o->init,
-                                "Start: lidar (the LIO's points), random or sparse (a vision-only stand-in)")
+                                "Start: lidar (the LIO's points), vision (points triangulated from the camera frames, as "
+                                "structure from motion gives), random, or sparse (3000 of the LiDAR's points, noisy)")
                      ->capture_default_str();
     app.add_option("--case", o->caseName,
                    "The paper's Table II setups: I (vision-only start, all optimised), II (LiDAR start, "

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/mapping/gaussians/initialisation.hpp"
 
+#include "livgm/mapping/gaussians/spherical_harmonics.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <unordered_map>
 
@@ -106,6 +110,28 @@ GaussianCloud randomGaussians(const Eigen::Vector3f& lo, const Eigen::Vector3f& 
                                 lo.z() + u(random) * extent.z());
         append(cloud, p, Eigen::Vector3d::Constant(side / 2), Eigen::Matrix3d::Identity(),
                options);
+    }
+    return cloud;
+}
+
+GaussianCloud gaussiansAtPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& colours,
+                                const InitOptions& options) {
+    GaussianCloud cloud = emptyCloud(options);
+    for (size_t i = 0; i < points.size(); ++i) {
+        // The three smallest squared distances; brute force: a sparse start has a few thousand.
+        std::array<double, 3> nearest{1e30, 1e30, 1e30};
+        for (size_t j = 0; j < points.size(); ++j) {
+            if (j == i) continue;
+            const double d2 = (points[i] - points[j]).squaredNorm();
+            if (d2 < nearest[2]) nearest[2] = d2, std::sort(nearest.begin(), nearest.end());
+        }
+        const size_t found = std::min<size_t>(3, points.size() - 1);
+        const double meanSquared = found == 0 ? options.isolatedSigmaM * options.isolatedSigmaM
+                                              : std::accumulate(nearest.begin(), nearest.begin() + found, 0.0) / found;
+        // Coincident points would make a zero σ, which does not render.
+        const double sigma = std::max(std::sqrt(meanSquared), options.minThicknessM);
+        append(cloud, points[i], Eigen::Vector3d::Constant(sigma), Eigen::Matrix3d::Identity(), options);
+        for (int k = 0; k < 3; ++k) cloud.shOf(i)[k] = static_cast<float>(shDcFromColour(colours[i](k)));
     }
     return cloud;
 }

@@ -82,14 +82,22 @@ check "cases.md has a row for each case" test "$(grep -c '^| I' "$work/cases/cas
 for c in I II III IV; do
     check "case $c wrote its map and stats" test -s "$work/cases/case_$c/gaussians.ply" -a -s "$work/cases/case_$c/train_stats.json"
 done
-check "case I starts from the sparse, vision-only points" \
-    holds "'$(json 'j.init' <"$work/cases/case_I/train_stats.json")' === 'sparse'"
+check "case I starts from points triangulated in the camera frames ($(grep -o 'vision-only start.*' "$work/cases.err"))" \
+    holds "'$(json 'j.init' <"$work/cases/case_I/train_stats.json")' === 'vision' && $(json 'j.gaussians_initial' <"$work/cases/case_I/train_stats.json") >= 1000"
 check "case II keeps the LiDAR structure: positions and shapes fixed, no Gaussian added or removed" \
     holds "$(json 'j.optimise_positions || j.optimise_shape || j.refine_poses || j.gaussians !== j.gaussians_initial' <"$work/cases/case_II/train_stats.json") === false"
 check "case IV refines the frames' poses (mean change $(json 'j.mean_pose_change_m' <"$work/cases/case_IV/train_stats.json") m)" \
     holds "$(json 'j.refine_poses && j.mean_pose_change_m > 0' <"$work/cases/case_IV/train_stats.json")"
 check "every case trained above its start" \
     holds "$(json 'j.cases.every(c => c.held_out_psnr_db > c.held_out_psnr_before_db + 3)' <"$table")"
+# Standing still, the camera has no parallax: case I has nothing to start from, and says so.
+still=$("$livgm" sim world --rig "$src/hw/rigs/sim.yaml" --scene room --trajectory still --duration 3s \
+    --out "$work/still" 2>/dev/null | tail -1)
+"$livgm" lio "$still" >/dev/null 2>&1
+"$livgm" train "$still" --case I --iterations 1 --downscale 8 >/dev/null 2>"$work/still.err"
+rc=$?
+check "case I on a still rig is exit 2: no parallax, no vision-only start ($(tail -1 "$work/still.err"))" \
+    bash -c "test $rc -eq 2 && grep -q 'no point for a vision-only start' '$work/still.err'"
 "$livgm" train "$session" --case V >/dev/null 2>"$work/badcase.err"
 rc=$?
 check "an unknown --case is exit 2 ($(cat "$work/badcase.err"))" test $rc -eq 2

@@ -3,8 +3,9 @@
 // of the LIO (map/points.ply), shaped by the distribution of the points of its voxel plane and
 // rescaled by the point density (Σ_i = α_i Σ_plane), so that it is flat along the plane's
 // normal and overlaps its neighbours without holes. The baselines of the paper's ablation are
-// here too: Gaussians at random in the scene's bounds, and a sparse "vision-only" start (a few
-// thousand points, as structure from motion would give). Colours start grey (SH DC 0, which
+// here too: Gaussians at random in the scene's bounds, and sparse starts of a few thousand
+// points: the vision-only one of structure from motion (vision_points.hpp) and a stand-in
+// drawn from the LiDAR's points. Colours start grey (SH DC 0, which
 // renders 0.5); the trainer colours them from the camera frames.
 #pragma once
 
@@ -39,7 +40,13 @@ GaussianCloud gaussiansFromPlanePoints(const PlanePoints& input, const InitOptio
 GaussianCloud randomGaussians(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, size_t count,
                               uint64_t seed, const InitOptions& options = {});
 
-// The sparse, vision-only baseline: `count` of the points drawn at random, each displaced by
+// Isotropic Gaussians at the points of a sparse start (structure from motion's) in the points'
+// colours (linear RGB 0..1, one per point), σ from the mean squared distance to each point's 3
+// nearest neighbours, as 3D-GS starts from COLMAP's points.
+GaussianCloud gaussiansAtPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<Eigen::Vector3f>& colours,
+                                const InitOptions& options = {});
+
+// A sparse stand-in drawn from the LiDAR's points: `count` of the points drawn at random, each displaced by
 // `noiseM` (σ, the triangulation error of an SfM point), isotropic, σ from the spacing `count`
 // points would have over the surfaces the input covers (one input point per `inputCellM` cell,
 // as livgm lio --points-cell keeps them).
