@@ -234,9 +234,10 @@ core::Status LiveMap::finish(const std::string& sessionDir) {
                      "--rate 0 leaves none): the map is the LiDAR start, coloured; livgm train trains it",
                      dataSeconds(), options_.budget);
     // What the LiDAR start alone gives (as livgm train's "before"): every point, coloured from
-    // every frame, untrained.
+    // every frame, untrained, on the background a fresh map of these frames starts from.
     g::GaussianCloud untrained = g::gaussiansFromPlanePoints(progress.points);
     g::colourFromKeyframes(untrained, training_, pool);
+    g::setStartingBackground(untrained, training_, {});
     const double before = meanOf(g::framePsnr(untrained, heldOut_, pool));
     const auto after = g::framePsnr(cloud_, heldOut_, pool);
     size_t cloned = 0, split = 0, pruned = 0, heldBack = heldBackByBudget_;

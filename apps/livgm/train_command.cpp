@@ -225,13 +225,6 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
             return invalid("no Gaussian of the map is in view of any training frame: the trajectory and "
                            "points.ply do not belong together (make both with one livgm lio run)");
     }
-    out.before = meanOf(g::framePsnr(cloud, in.heldOut, pool));
-    out.initial = cloud.size();
-    if (!o.resume)
-        spdlog::info("train{}: {} Gaussians ({} init, {} coloured from {} frames, {} unseen); {} frames "
-                 "held out: {:.2f} dB before training",
-                 setup.name.empty() ? "" : " case " + setup.name, cloud.size(), setup.init, colours.coloured,
-                 in.training.size(), colours.unseen, in.heldOut.size(), out.before);
     g::TrainOptions to;
     to.iterations = o.iterations;
     to.seed = o.seed;
@@ -242,6 +235,15 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
     to.memoryBudgetBytes = size_t(o.memoryBudgetMb * 1024 * 1024);
     to.learnBackground = background.learn;
     to.background = background.colour;
+    // The start as training sees it: on the background it starts from (a resumed map has its own).
+    if (!o.resume) g::setStartingBackground(cloud, in.training, to);
+    out.before = meanOf(g::framePsnr(cloud, in.heldOut, pool));
+    out.initial = cloud.size();
+    if (!o.resume)
+        spdlog::info("train{}: {} Gaussians ({} init, {} coloured from {} frames, {} unseen); {} frames "
+                 "held out: {:.2f} dB before training",
+                 setup.name.empty() ? "" : " case " + setup.name, cloud.size(), setup.init, colours.coloured,
+                 in.training.size(), colours.unseen, in.heldOut.size(), out.before);
     const bool tty = isatty(STDERR_FILENO) == 1;
     const auto run = g::trainGaussians(
         cloud, in.training, pool, to,

@@ -144,10 +144,7 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
         screen = state->screen;
         opacitiesReset = state->opacitiesReset;
     }
-    if (first == 1) {
-        const auto start = options.background ? *options.background : meanColour(frames);
-        for (size_t c = 0; c < 3; ++c) cloud.background[c] = float(std::clamp(start[c], 0.0, 1.0));
-    }
+    if (first == 1) setStartingBackground(cloud, frames, options);
     std::vector<float> background(3), backgroundGradient(3);
     const int last = options.stopAfter > 0 ? std::min(options.stopAfter, options.iterations) : options.iterations;
     int it = first;
@@ -301,6 +298,11 @@ std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyf
         out.push_back(p.isOk() ? p.value() : 0.0);
     }
     return out;
+}
+
+void setStartingBackground(GaussianCloud& cloud, const std::vector<Keyframe>& frames, const TrainOptions& options) {
+    const auto start = options.background ? *options.background : meanColour(frames);
+    for (size_t c = 0; c < 3; ++c) cloud.background[c] = float(std::clamp(start[c], 0.0, 1.0));
 }
 
 std::array<double, 3> meanColour(const std::vector<Keyframe>& frames) {

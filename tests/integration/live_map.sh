@@ -34,7 +34,11 @@ check "it trained ($its iterations)" holds "$its >= 15"
 check "training stayed within the budget ($spent s for $data s)" holds "$spent <= $budget * $data + 0.6"
 check "frames kept joining: the last held-out frame is from the walk's last seconds" \
     holds "$(stats j.held_out_frames) >= $(( (seconds - 4) * 10 / 8 - 2 ))"
-check "training helped ($untrained -> $live dB)" holds "$live >= $untrained + 2.5"
+# Untrained is the LiDAR start as training starts it, on the frames' mean colour where nothing
+# covers (about 21.5 dB; on black, before 2026-12-25, about 10). The first iterations add about
+# 0.03 dB each (35 gave 21.5 -> 22.5 dB); the map's figures do not vary from run to run, so
+# anything over a few tenths is training.
+check "training helped ($untrained -> $live dB after $its iterations)" holds "$live >= $untrained + 0.3"
 s() { json "$1" <"$session/session.json"; }
 check "nothing dropped: $(s 'j.queues.map(q => q.consumer + " " + q.dropped).join(", ")')" \
     test "$(s 'j.queues.reduce((a, q) => a + q.dropped, 0)')" -eq 0

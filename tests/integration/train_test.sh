@@ -24,7 +24,9 @@ before=$(json 'j.held_out_psnr_before_db' <"$stats")
 after=$(json 'j.held_out_psnr_db' <"$stats")
 echo "held-out PSNR $before dB at the start, $after dB after 300 iterations ($(json 'j.gaussians' <"$stats") Gaussians)"
 check "the held-out frames render above 22 dB ($after)" holds "$after > 22"
-check "training raised the held-out PSNR by more than 8 dB ($before -> $after)" holds "$after > $before + 8"
+# The start is measured as training starts it, on the frames' mean colour where no Gaussian is
+# (about 20 dB here; on black, before 2026-12-25, about 10).
+check "training raised the held-out PSNR by more than 5 dB ($before -> $after)" holds "$after > $before + 5"
 check "gaussians.ply is a 3DGS PLY" bash -c "head -c 300 '$session/map/gaussians.ply' | grep -q 'property float f_dc_0'"
 background=$(json 'j.background.join(" ")' <"$stats")
 check "the map learnt its background, not 3DGS's black ($background)" holds "$(json 'j.background.every(c => c > 0.05 && c < 0.95)' <"$stats")"
@@ -88,8 +90,8 @@ check "case II keeps the LiDAR structure: positions and shapes fixed, no Gaussia
     holds "$(json 'j.optimise_positions || j.optimise_shape || j.refine_poses || j.gaussians !== j.gaussians_initial' <"$work/cases/case_II/train_stats.json") === false"
 check "case IV refines the frames' poses (mean change $(json 'j.mean_pose_change_m' <"$work/cases/case_IV/train_stats.json") m)" \
     holds "$(json 'j.refine_poses && j.mean_pose_change_m > 0' <"$work/cases/case_IV/train_stats.json")"
-check "every case trained above its start" \
-    holds "$(json 'j.cases.every(c => c.held_out_psnr_db > c.held_out_psnr_before_db + 3)' <"$table")"
+check "every case trained more than 1 dB above its start ($(json 'j.cases.map(c => c.case + " " + c.held_out_psnr_before_db.toFixed(1) + " -> " + c.held_out_psnr_db.toFixed(1)).join(", ")' <"$table"))" \
+    holds "$(json 'j.cases.every(c => c.held_out_psnr_db > c.held_out_psnr_before_db + 1)' <"$table")"
 # Standing still, the camera has no parallax: case I has nothing to start from, and says so.
 still=$("$livgm" sim world --rig "$src/hw/rigs/sim.yaml" --scene room --trajectory still --duration 3s \
     --out "$work/still" 2>/dev/null | tail -1)

@@ -104,6 +104,11 @@ std::vector<double> framePsnr(const GaussianCloud& cloud, const std::vector<Keyf
 // Each channel's mean over every pixel of the frames: a fresh map's background.
 std::array<double, 3> meanColour(const std::vector<Keyframe>& frames);
 
+// Sets the background a fresh map starts training from (TrainOptions::background, or the
+// frames' mean colour), as trainGaussians does at iteration 1: what the map renders on before
+// any training, so that a "before" figure is of the map as it starts.
+void setStartingBackground(GaussianCloud& cloud, const std::vector<Keyframe>& frames, const TrainOptions& options);
+
 // 1.1 × the largest distance of a camera centre from their mean: what 3DGS scales the position
 // learning rate by.
 double sceneExtent(const std::vector<Keyframe>& frames);
