@@ -23,7 +23,8 @@ struct GreyFrame {
     // The world direction of pixel (u, v), scaled to unit depth along the optical axis.
     Eigen::Vector3d ray(const Eigen::Vector2d& px) const {
         const auto& c = frame->camera;
-        return rotation().transpose() * Eigen::Vector3d((px.x() - c.cx) / c.fx, (px.y() - c.cy) / c.fy, 1);
+        return rotation().transpose() *
+               Eigen::Vector3d((px.x() - c.cx) / c.fx, (px.y() - c.cy) / c.fy, 1);
     }
     // Pixel of a point given in this camera's frame; empty behind the camera.
     std::optional<Eigen::Vector2d> pixelOfCameraPoint(const Eigen::Vector3d& p) const {
@@ -55,7 +56,8 @@ GreyFrame greyOf(const Keyframe& k) {
 Eigen::Vector3f colourAt(const Keyframe& k, const Eigen::Vector2d& px) {
     const int x = std::clamp(int(std::floor(px.x())), 0, k.camera.width - 1);
     const int y = std::clamp(int(std::floor(px.y())), 0, k.camera.height - 1);
-    const size_t plane = size_t(k.camera.width) * size_t(k.camera.height), i = size_t(y) * size_t(k.camera.width) + size_t(x);
+    const size_t plane = size_t(k.camera.width) * size_t(k.camera.height),
+                 i = size_t(y) * size_t(k.camera.width) + size_t(x);
     return {k.rgb[i], k.rgb[plane + i], k.rgb[2 * plane + i]};
 }
 
@@ -82,7 +84,8 @@ class Patch {
                 p.values_.push_back(top + fy * (bottom - top));
             }
         }
-        const float mean = std::accumulate(p.values_.begin(), p.values_.end(), 0.0f) / float(p.values_.size());
+        const float mean =
+            std::accumulate(p.values_.begin(), p.values_.end(), 0.0f) / float(p.values_.size());
         float norm = 0;
         for (float& v : p.values_) v -= mean, norm += v * v;
         // Below a grey level's 1/255 of spread per pixel, a patch is flat: noise, not texture.
@@ -105,14 +108,16 @@ struct EpipolarMatch {
 
 // The depth of reference pixel `px` by the patch that matches best along its epipolar line in
 // `other`, if it is good and unique enough.
-std::optional<EpipolarMatch> matchAlongEpipolar(const GreyFrame& ref, const Patch& patch, const Eigen::Vector2d& px,
-                                                const GreyFrame& other, const VisionPointsOptions& o) {
+std::optional<EpipolarMatch> matchAlongEpipolar(const GreyFrame& ref, const Patch& patch,
+                                                const Eigen::Vector2d& px, const GreyFrame& other,
+                                                const VisionPointsOptions& o) {
     // A point of the ray at inverse depth ρ is centre + ray/ρ; in `other`, ρ·q + m (homogeneous),
     // so its pixel runs along a line as ρ goes.
     const Eigen::Vector3d q = other.rotation() * ref.centre() + other.translation();
     const Eigen::Vector3d m = other.rotation() * ref.ray(px);
     const double rhoNear = 1 / o.nearM, rhoFar = 1 / o.farM;
-    const auto ends = std::make_pair(other.pixelOfCameraPoint(rhoFar * q + m), other.pixelOfCameraPoint(rhoNear * q + m));
+    const auto ends = std::make_pair(other.pixelOfCameraPoint(rhoFar * q + m),
+                                     other.pixelOfCameraPoint(rhoNear * q + m));
     if (!ends.first || !ends.second) return std::nullopt;
     const double length = (*ends.second - *ends.first).norm();
     const int samples = std::clamp(int(2 * length), 3, 4000);  // half-pixel steps
@@ -144,19 +149,22 @@ std::optional<EpipolarMatch> matchAlongEpipolar(const GreyFrame& ref, const Patc
 
 // Where `patch` is best matched within ±2 px of `guess` in `frame`, if good enough there and
 // not at the window's edge (the match would be outside it).
-std::optional<Eigen::Vector2d> matchNear(const GreyFrame& frame, const Patch& patch, const Eigen::Vector2d& guess,
+std::optional<Eigen::Vector2d> matchNear(const GreyFrame& frame, const Patch& patch,
+                                         const Eigen::Vector2d& guess,
                                          const VisionPointsOptions& o) {
     constexpr int kSteps = 4;  // half-pixel steps each way
     double bestScore = -1;
     int bx = 0, by = 0;
     for (int dy = -kSteps; dy <= kSteps; ++dy)
         for (int dx = -kSteps; dx <= kSteps; ++dx) {
-            const auto candidate = Patch::at(frame.grey, guess + 0.5 * Eigen::Vector2d(dx, dy), o.patchRadius);
+            const auto candidate =
+                Patch::at(frame.grey, guess + 0.5 * Eigen::Vector2d(dx, dy), o.patchRadius);
             if (!candidate) continue;
             const double s = patch.correlation(*candidate);
             if (s > bestScore) bestScore = s, bx = dx, by = dy;
         }
-    if (bestScore < o.minScore || std::abs(bx) == kSteps || std::abs(by) == kSteps) return std::nullopt;
+    if (bestScore < o.minScore || std::abs(bx) == kSteps || std::abs(by) == kSteps)
+        return std::nullopt;
     return guess + 0.5 * Eigen::Vector2d(bx, by);
 }
 
@@ -167,7 +175,8 @@ struct Observation {
 
 // The point nearest to all the rays in the least-squares sense, if it reprojects within the
 // bound in each view and the outer rays meet at a wide enough angle.
-std::optional<Eigen::Vector3d> triangulate(const std::vector<Observation>& views, const VisionPointsOptions& o) {
+std::optional<Eigen::Vector3d> triangulate(const std::vector<Observation>& views,
+                                           const VisionPointsOptions& o) {
     Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
     Eigen::Vector3d b = Eigen::Vector3d::Zero();
     for (const auto& v : views) {
@@ -189,12 +198,14 @@ std::optional<Eigen::Vector3d> triangulate(const std::vector<Observation>& views
 
 // The first frame after `from` whose centre is at least `baselineM` from frame `from`'s,
 // within `maxAhead` frames and facing within 30° of it.
-std::optional<size_t> partnerOf(const std::vector<GreyFrame>& frames, size_t from, size_t after, double baselineM) {
+std::optional<size_t> partnerOf(const std::vector<GreyFrame>& frames, size_t from, size_t after,
+                                double baselineM) {
     constexpr size_t kMaxAhead = 8;
     const Eigen::Vector3d axis = frames[from].rotation().row(2).transpose();
     for (size_t j = after + 1; j < frames.size() && j <= from + kMaxAhead; ++j) {
         if ((frames[j].centre() - frames[from].centre()).norm() < baselineM) continue;
-        if (axis.dot(frames[j].rotation().row(2).transpose()) < std::cos(30 * M_PI / 180)) return std::nullopt;
+        if (axis.dot(frames[j].rotation().row(2).transpose()) < std::cos(30 * M_PI / 180))
+            return std::nullopt;
         return j;
     }
     return std::nullopt;
@@ -202,8 +213,8 @@ std::optional<size_t> partnerOf(const std::vector<GreyFrame>& frames, size_t fro
 
 }  // namespace
 
-VisionPoints visionPoints(const std::vector<Keyframe>& frames, const VisionPointsOptions& o, core::WorkerPool& pool,
-                          VisionPointsStats* stats) {
+VisionPoints visionPoints(const std::vector<Keyframe>& frames, const VisionPointsOptions& o,
+                          core::WorkerPool& pool, VisionPointsStats* stats) {
     std::vector<GreyFrame> grey(frames.size());
     pool.parallelFor(frames.size(), [&](size_t i, unsigned) { grey[i] = greyOf(frames[i]); });
     struct PerFrame {
@@ -219,20 +230,24 @@ VisionPoints visionPoints(const std::vector<Keyframe>& frames, const VisionPoint
         auto& out = found[a];
         out.stats.referenceFrames = 1;
         std::vector<cv::Point2f> corners;
-        cv::goodFeaturesToTrack(grey[a].grey, corners, o.cornersPerFrame, 0.01, 2 * o.patchRadius + 2);
+        cv::goodFeaturesToTrack(grey[a].grey, corners, o.cornersPerFrame, 0.01,
+                                2 * o.patchRadius + 2);
         out.stats.corners = corners.size();
         for (const auto& corner : corners) {
-            const Eigen::Vector2d px(corner.x + 0.5, corner.y + 0.5);  // OpenCV counts from pixel centres
+            const Eigen::Vector2d px(corner.x + 0.5,
+                                     corner.y + 0.5);  // OpenCV counts from pixel centres
             const auto patch = Patch::at(grey[a].grey, px, o.patchRadius);
             if (!patch) continue;
             const auto inB = matchAlongEpipolar(grey[a], *patch, px, grey[*b], o);
             if (!inB) continue;
-            const auto guess = grey[*c].pixelOf(grey[a].centre() + grey[a].ray(px) / inB->inverseDepth);
+            const auto guess =
+                grey[*c].pixelOf(grey[a].centre() + grey[a].ray(px) / inB->inverseDepth);
             if (!guess) continue;
             const auto inC = matchNear(grey[*c], *patch, *guess, o);
             if (!inC) continue;
             ++out.stats.matched;
-            const auto x = triangulate({{&grey[a], px}, {&grey[*b], inB->pixel}, {&grey[*c], *inC}}, o);
+            const auto x =
+                triangulate({{&grey[a], px}, {&grey[*b], inB->pixel}, {&grey[*c], *inC}}, o);
             if (!x) continue;
             ++out.stats.triangulated;
             out.points.positions.push_back(x->cast<float>());
@@ -242,7 +257,8 @@ VisionPoints visionPoints(const std::vector<Keyframe>& frames, const VisionPoint
     VisionPoints all;
     VisionPointsStats total;
     for (const auto& f : found) {
-        all.positions.insert(all.positions.end(), f.points.positions.begin(), f.points.positions.end());
+        all.positions.insert(all.positions.end(), f.points.positions.begin(),
+                             f.points.positions.end());
         all.colours.insert(all.colours.end(), f.points.colours.begin(), f.points.colours.end());
         total.referenceFrames += f.stats.referenceFrames, total.corners += f.stats.corners;
         total.matched += f.stats.matched, total.triangulated += f.stats.triangulated;

@@ -2,6 +2,8 @@
 // Case I's vision-only start (issue 12, point 1): points triangulated from camera frames alone
 // lie on the surfaces the frames show, carry the colour seen there, appear only where there is
 // texture and parallax, and do not depend on the thread count.
+#include "livgm/mapping/gaussians/vision_points.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 
 #include "livgm/core/worker_pool.hpp"
 #include "livgm/mapping/gaussians/initialisation.hpp"
-#include "livgm/mapping/gaussians/vision_points.hpp"
 
 namespace livgm::mapping::gaussians {
 namespace {
@@ -73,7 +74,8 @@ Keyframe frameAt(const Eigen::Vector3d& centre) {
                     const Eigen::Vector3d optical((u + su - 160) / 200, (v + sv - 128) / 200, 1);
                     sum += castRay(centre, r.transpose().cast<double>() * optical).rgb;
                 }
-            for (int c = 0; c < 3; ++c) k.rgb[c * plane + size_t(v) * 320 + size_t(u)] = float(sum(c) / 4);
+            for (int c = 0; c < 3; ++c)
+                k.rgb[c * plane + size_t(v) * 320 + size_t(u)] = float(sum(c) / 4);
         }
     return k;
 }
@@ -99,8 +101,8 @@ TEST(VisionPoints, LieOnTheTexturedSurfacesWithTheirColour) {
     o.cornersPerFrame = 1000;  // all there are: the strongest 200 would all be on the wall
     const VisionPoints found = visionPoints(frames, o, pool, &stats);
     ASSERT_EQ(found.positions.size(), found.colours.size());
-    std::printf("%zu reference frames, %zu corners, %zu matched, %zu triangulated\n", stats.referenceFrames,
-                stats.corners, stats.matched, stats.triangulated);
+    std::printf("%zu reference frames, %zu corners, %zu matched, %zu triangulated\n",
+                stats.referenceFrames, stats.corners, stats.matched, stats.triangulated);
     ASSERT_GE(found.positions.size(), 300u);
     std::vector<double> error;
     size_t onBlank = 0, onBox = 0, wrongColour = 0;
@@ -115,9 +117,11 @@ TEST(VisionPoints, LieOnTheTexturedSurfacesWithTheirColour) {
     }
     std::sort(error.begin(), error.end());
     const double median = error[error.size() / 2], p90 = error[error.size() * 9 / 10];
-    std::printf("%zu points: depth error median %.1f mm, 90th percentile %.1f mm; %zu on the box, %zu on the "
-                "blank band, %zu of another colour\n",
-                found.positions.size(), median * 1e3, p90 * 1e3, onBox, onBlank, wrongColour);
+    std::printf(
+        "%zu points: depth error median %.1f mm, 90th percentile %.1f mm; %zu on the box, %zu on "
+        "the "
+        "blank band, %zu of another colour\n",
+        found.positions.size(), median * 1e3, p90 * 1e3, onBox, onBlank, wrongColour);
     // A match is good to about a fifth of a pixel: at 4 m with 0.1-0.25 m of baseline and f = 200
     // px, some 6 mm to 15 mm of depth.
     EXPECT_LT(median, 0.015);
@@ -147,7 +151,8 @@ TEST(VisionPoints, AreTheSameOnAnyThreadCountAndKeepTheCap) {
 TEST(VisionPoints, BecomeGaussiansSizedByTheirNeighbours) {
     // Four points on a 10 cm square and one far off: the square's Gaussians are as wide as their
     // neighbours are near, the lone one as wide as its distance to them.
-    const std::vector<Eigen::Vector3f> points = {{0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0.1f, 0.1f, 0}, {3, 0, 0}};
+    const std::vector<Eigen::Vector3f> points = {
+        {0, 0, 0}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0.1f, 0.1f, 0}, {3, 0, 0}};
     const std::vector<Eigen::Vector3f> colours(points.size(), Eigen::Vector3f(0.9f, 0.5f, 0.1f));
     const GaussianCloud cloud = gaussiansAtPoints(points, colours);
     ASSERT_EQ(cloud.size(), 5u);

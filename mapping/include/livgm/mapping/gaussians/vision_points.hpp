@@ -18,16 +18,16 @@
 namespace livgm::mapping::gaussians {
 
 struct VisionPointsOptions {
-    int cornersPerFrame = 200;      // Shi-Tomasi corners sought in each reference frame
-    int patchRadius = 3;            // matched patches are (2r+1)² pixels
-    double minScore = 0.9;          // zero-mean normalised cross-correlation of a match
+    int cornersPerFrame = 200;  // Shi-Tomasi corners sought in each reference frame
+    int patchRadius = 3;        // matched patches are (2r+1)² pixels
+    double minScore = 0.9;      // zero-mean normalised cross-correlation of a match
     // The best score on the epipolar line must beat the best one more than 2 px away from it by
     // this much: repeated texture (bricks, tiles) matches in several places and is dropped, as
     // a ratio test drops it in SfM.
     double uniquenessMargin = 0.05;
     double nearM = 0.3, farM = 60;  // depths searched along a ray
-    double matchBaselineM = 0.1;    // the frame matched against: at least this far from the reference
-    double checkBaselineM = 0.25;   // the frame that confirms the match: at least this far
+    double matchBaselineM = 0.1;  // the frame matched against: at least this far from the reference
+    double checkBaselineM = 0.25;  // the frame that confirms the match: at least this far
     double maxReprojectionPx = 1.0;
     double minTriangulationDeg = 1.5;  // COLMAP's default: rays closer than this fix no depth
     size_t maxPoints = 3000;           // "a few thousand": drawn at random (seeded) when more
