@@ -88,14 +88,13 @@ constexpr int kVisionDownscale = 2;
 constexpr double kVisionFrames = 300;
 
 core::Result<g::VisionPoints> visionStart(const TrainCommandOptions& o, const core::CameraDescription& camera,
-                                                       const mapping::Trajectory& trajectory) {
+                                          const mapping::Trajectory& trajectory, core::WorkerPool& pool) {
     const double seconds = double(trajectory.back().stampNs - trajectory.front().stampNs) * 1e-9;
     g::KeyframeOptions ko;
     ko.downscale = std::min(o.downscale, kVisionDownscale);
     ko.every = std::max(1, int(std::ceil(seconds * camera.rateHz / kVisionFrames)));
     auto load = g::loadKeyframes(o.session, camera, sim::toIsometry(camera.extrinsic), trajectory, ko);
     if (!load.isOk()) return load.status();
-    core::WorkerPool pool(o.threads);
     g::VisionPointsOptions vo;
     vo.seed = o.seed;
     g::VisionPointsStats stats;
@@ -112,7 +111,8 @@ core::Result<g::VisionPoints> visionStart(const TrainCommandOptions& o, const co
 }
 
 // Everything a run reads from the session; each failure says what to run or pass instead.
-core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::string& map, bool needVision) {
+core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::string& map, bool needVision,
+                                     core::WorkerPool& pool) {
     auto rig = core::loadRigDescription(o.session + "/rig.yaml");
     if (!rig.isOk()) return invalid(rig.status().message() + " (pass a session folder)");
     if (rig->cameras.empty()) return invalid(o.session + "/rig.yaml has no camera to train on");
@@ -134,7 +134,7 @@ core::Result<TrainInputs> loadInputs(const TrainCommandOptions& o, const std::st
     TrainInputs in;
     in.points = std::move(points.value());
     if (needVision) {
-        auto vision = visionStart(o, camera, trajectory.value());
+        auto vision = visionStart(o, camera, trajectory.value(), pool);
         if (!vision.isOk()) return vision.status();
         in.visionPoints = std::move(vision).value();
     }
@@ -359,9 +359,9 @@ int train(const TrainCommandOptions& o, bool initGiven) {
         return fail(2, "--init: '" + o.init + "' is not one of " + kInits);
     const bool needVision =
         !o.resume && std::any_of(runs.begin(), runs.end(), [](const TrainCase& c) { return c.init == "vision"; });
-    auto inputs = loadInputs(o, map, needVision);
-    if (!inputs.isOk()) return fail(2, inputs.status().message());
     core::WorkerPool pool(o.threads);
+    auto inputs = loadInputs(o, map, needVision, pool);
+    if (!inputs.isOk()) return fail(2, inputs.status().message());
     std::vector<CaseOutcome> outcomes;
     for (const auto& run : runs) {
         const std::string dir = o.caseName == "all" ? map + "/case_" + run.name : map;
