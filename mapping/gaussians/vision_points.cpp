@@ -122,7 +122,9 @@ std::optional<EpipolarMatch> matchAlongEpipolar(const GreyFrame& ref, const Patc
     const double length = (*ends.second - *ends.first).norm();
     const int samples = std::clamp(int(2 * length), 3, 4000);  // half-pixel steps
     std::vector<double> scores(size_t(samples), -1);
-    std::vector<Eigen::Vector2d> pixels(static_cast<size_t>(samples));
+    // Zero where a sample falls behind the camera: its score stays -1, but the uniqueness test
+    // below reads every pixel.
+    std::vector<Eigen::Vector2d> pixels(static_cast<size_t>(samples), Eigen::Vector2d::Zero());
     for (int i = 0; i < samples; ++i) {
         const double rho = rhoFar + (rhoNear - rhoFar) * i / (samples - 1);
         const auto p = other.pixelOfCameraPoint(rho * q + m);
