@@ -48,6 +48,17 @@ std::string readIpv4(ConfigMap& map, const std::string& key, const std::string& 
     return ip;
 }
 
+// A simulated IMU's turn-on bias from two optional keys of three numbers each, in °/s and mg
+// (the units of data sheets), up to ten times the BMI088's typical offsets.
+ImuTurnOnBias readTurnOnBias(ConfigMap& map, const std::string& gyroKey, const std::string& accelKey) {
+    constexpr double kDegree = 3.14159265358979323846 / 180, kMilliG = 9.80665e-3;
+    ImuTurnOnBias bias;
+    const auto gyro = map.optionalNumbers(gyroKey, 3, -10, 10, {0, 0, 0});
+    const auto accel = map.optionalNumbers(accelKey, 3, -200, 200, {0, 0, 0});
+    for (int k = 0; k < 3; ++k) bias.gyro[k] = gyro[k] * kDegree, bias.accel[k] = accel[k] * kMilliG;
+    return bias;
+}
+
 LivoxSettings readLivox(ConfigMap& map) {
     LivoxSettings livox;
     livox.broadcastCode = map.optionalString("broadcast_code", "");
@@ -72,6 +83,7 @@ LivoxSettings readLivox(ConfigMap& map) {
             sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
         livox.simulator.clock = readSimulatedClock(*sim);
         livox.simulator.imuNoise = sim->optionalChoice("imu_noise", {"none", "bmi088"}, "none");
+        livox.simulator.imuBias = readTurnOnBias(*sim, "imu_gyro_bias_deg_s", "imu_accel_bias_mg");
         if (!livox.simulator.clock.ideal() && livox.simulator.timeSync != "none") {
             sim->fail("clock", "a device synced by " + livox.simulator.timeSync +
                                    " stamps in rig time: its own clock shows only with time_sync: none");
@@ -193,11 +205,19 @@ ImuDescription readImu(ConfigMap map) {
     imu.accelNoise = map.optionalNumber("accel_noise_density", 0, 10, imu.accelNoise);
     imu.gyroBiasWalk = map.optionalNumber("gyro_bias_walk", 0, 1, imu.gyroBiasWalk);
     imu.accelBiasWalk = map.optionalNumber("accel_bias_walk", 0, 10, imu.accelBiasWalk);
+    imu.turnOnBias = readTurnOnBias(map, "gyro_bias_deg_s", "accel_bias_mg");
     imu.extrinsic = readExtrinsic(map);
     imu.timeOffset = millisecondsKey(map, "time_offset_ms", -10000, 10000, 0);
     if (imu.driver == "canimu") {
         if (!map.has("can")) map.fail("can", "driver canimu needs a 'can:' section (interface, protocol, ids)");
         imu.can = readCanImu(map.requiredMap("can"), "mm7.10");
+    }
+    // A real IMU brings its own offsets; giving it one would be a setting that does nothing.
+    const bool simulated = imu.driver == "sim" || imu.can.simulated;
+    for (const char* key : {"gyro_bias_deg_s", "accel_bias_mg"}) {
+        if (map.has(key) && !simulated)
+            map.fail(key, "only a simulated IMU (driver sim, or canimu with a 'simulator:' in 'can:') takes a "
+                          "turn-on bias: a real one has its own, which the LIO estimates; remove the key");
     }
     map.finish();
     return imu;

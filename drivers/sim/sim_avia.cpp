@@ -59,7 +59,7 @@ SimAvia::SimAvia(SimAviaOptions options, std::shared_ptr<const World> world)
     : options_(std::move(options)),
       model_(aviaRosette, world, options_.extrinsic, 190, options_.rangeNoiseM,
              world->seed() * 31 + 5),
-      imuModel_(aviaBuiltInImu(options_.extrinsic), world),
+      imuModel_(aviaBuiltInImu(options_.extrinsic, options_.imuBias), world),
       boundIp_(options_.ip),
       // The device's free-running clock started "powering up" an arbitrary while ago.
       powerOn_(core::rigNow() - std::chrono::seconds(1234)),
@@ -429,13 +429,15 @@ void SimAvia::sendImu(const DataSnapshot& s, core::Stamp t) {
     if (!s.session.imuOn) return;
     // With imu_noise: bmi088 the BMI088's noise, as `sim world` writes it; otherwise the exact
     // motion (see SimulatedAvia::imuNoise in rig_description.hpp for why that is the default).
+    // Either way plus the rig file's turn-on offsets (imu_gyro_bias_deg_s, imu_accel_bias_mg).
     Eigen::Vector3d gyro, accel;
     if (options_.imuNoise) {
         const ImuMeasurementModel::Reading reading = imuModel_.measure(t);
         gyro = reading.gyro, accel = reading.accel;
     } else {
         const BodyMotion motion = model_.world().motionAt(t);
-        gyro = motion.angularVelocity, accel = motion.specificForce;
+        gyro = motion.angularVelocity + Eigen::Vector3d(options_.imuBias.gyro.data());
+        accel = motion.specificForce + Eigen::Vector3d(options_.imuBias.accel.data());
     }
     PacketHeader header;
     header.slot = s.slot;
@@ -527,8 +529,9 @@ std::string simulatedAviaCommandTable() {
     return out;
 }
 
-core::ImuDescription aviaBuiltInImu(const core::Extrinsic& lidarExtrinsic) {
+core::ImuDescription aviaBuiltInImu(const core::Extrinsic& lidarExtrinsic, const core::ImuTurnOnBias& bias) {
     core::ImuDescription imu;
+    imu.turnOnBias = bias;
     imu.rateHz = 200;
     imu.gyroNoise = 0.014 * M_PI / 180;
     imu.accelNoise = 175e-6 * sim::kGravity;
@@ -574,6 +577,7 @@ core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(
     o.ppsFromSync = spec.ppsFromSync;
     o.clock = spec.clock;
     o.imuNoise = spec.imuNoise;
+    o.imuBias = spec.imuBias;
     return std::unique_ptr<SimulatedAvia>(std::make_unique<sim::SimAvia>(o, std::move(world)));
 }
 

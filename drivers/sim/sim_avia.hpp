@@ -44,6 +44,7 @@ struct SimAviaOptions {
     bool ppsFromSync = false;
     core::SimulatedClock clock;  // its free-running clock (time_sync none) against rig time
     bool imuNoise = false;       // the IMU with the BMI088's white noise, or the exact motion
+    core::ImuTurnOnBias imuBias;  // the IMU's offsets, with either
 };
 
 // Thread-safe: the fault controls may be called from any thread while it runs.

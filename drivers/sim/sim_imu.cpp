@@ -10,7 +10,10 @@ ImuMeasurementModel::ImuMeasurementModel(const core::ImuDescription& description
     : description_(description),
       world_(std::move(world)),
       bodyFromImu_(toIsometry(description.extrinsic)),
-      noise_(world_->seed() * 104729 + 2) {}
+      noise_(world_->seed() * 104729 + 2),
+      // The walk starts from the offsets the IMU has at power-on.
+      gyroBias_(description.turnOnBias.gyro.data()),
+      accelBias_(description.turnOnBias.accel.data()) {}
 
 ImuMeasurementModel::Reading ImuMeasurementModel::measure(core::Stamp stamp) {
     // Measured where the IMU sits: the lever arm adds its centripetal and tangential terms.

@@ -12,8 +12,8 @@
 namespace livgm::drivers::sim {
 
 // What an IMU mounted at the rig file's extrinsic measures at each sample: the world's motion
-// at that point of the rig, biases wandering as random walks, and white noise of the rig file's
-// densities. Thread-bound (the noise generator has state); call once per sample, in order.
+// at that point of the rig, biases wandering as random walks from the rig file's turn-on
+// offsets, and white noise of the rig file's densities. Thread-bound (the noise generator has state); call once per sample, in order.
 class ImuMeasurementModel {
   public:
     ImuMeasurementModel(const core::ImuDescription& description, std::shared_ptr<const World> world);
@@ -28,8 +28,7 @@ class ImuMeasurementModel {
     std::shared_ptr<const World> world_;
     Eigen::Isometry3d bodyFromImu_;
     GaussianNoise noise_;
-    Eigen::Vector3d gyroBias_ = Eigen::Vector3d::Zero();
-    Eigen::Vector3d accelBias_ = Eigen::Vector3d::Zero();
+    Eigen::Vector3d gyroBias_, accelBias_;
 };
 
 class SimImu final : public PeriodicDevice {

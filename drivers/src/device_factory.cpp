@@ -33,6 +33,7 @@ SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d, const core:
     spec.timeSync = d.livox.simulator.timeSync;
     spec.clock = d.livox.simulator.clock;
     spec.imuNoise = d.livox.simulator.imuNoise == "bmi088";
+    spec.imuBias = d.livox.simulator.imuBias;
     spec.extrinsic = d.extrinsic;
     spec.rangeNoiseM = d.rangeNoiseM;
     // On a rig whose sync service drives a PPS line, that line is what the Avia's input sees.
@@ -42,7 +43,7 @@ SimulatedAviaSpec simulatedAviaSpec(const core::LidarDescription& d, const core:
 
 // The Avia's built-in IMU as the simulated Avia pushes it: on <prefix>/imu.
 core::ImuDescription builtInImuOf(const core::LidarDescription& d) {
-    core::ImuDescription imu = aviaBuiltInImu(d.extrinsic);
+    core::ImuDescription imu = aviaBuiltInImu(d.extrinsic, d.livox.simulator.imuBias);
     imu.name = d.name + "-imu";
     imu.driver = "sim";
     imu.topic = d.topicPrefix + "/imu";

@@ -31,6 +31,11 @@ lidars:
       init_seconds: 1
       time_sync: none          # none | ptp | gps | pps
       imu_noise: none          # none | bmi088 (the README says why none, for now)
+      # Its IMU's offsets at power-on, in its frame (a real BMI088: typically within ±1 °/s and
+      # ±20 mg), added to every sample, in `sim world` and from the simulated Avia alike; none by
+      # default. bench/lio_imu_bias.sh maps with them.
+      # imu_gyro_bias_deg_s: [0.6, -0.8, 1.0]
+      # imu_accel_bias_mg: [-14, 18, 12]
 
 imus:
   # The external IMU of the rig, a Bosch MM7.10 on CAN, through the real canimu driver: its

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 
 namespace livgm::core {
@@ -268,6 +269,37 @@ TEST(RigDescription, TheSimulatedAviasImuIsExactUnlessTheBmi088NoiseIsAskedFor) 
     const auto noisy = parseRigDescription(yaml, "rig.yaml");
     ASSERT_TRUE(noisy.isOk()) << noisy.status().message();
     EXPECT_EQ(noisy.value().lidars.front().livox.simulator.imuNoise, "bmi088");
+}
+
+// A simulated IMU can be given the offsets a real one has at power-on, in the data sheets'
+// units; a real IMU cannot (it has its own), and the file says so rather than ignore the key.
+TEST(RigDescription, ASimulatedImuTakesATurnOnBiasAndARealOneRefusesIt) {
+    std::string yaml = kMinimalRig;
+    yaml += "    gyro_bias_deg_s: [0.5, -1, 0]\n    accel_bias_mg: [20, 0, -10]\n";
+    yaml += "lidars:\n  - name: avia\n    driver: livox\n";
+    yaml += "    simulator: {imu_gyro_bias_deg_s: [0, 0, 2], imu_accel_bias_mg: [-5, 0, 0]}\n";
+    const auto rig = parseRigDescription(yaml, "rig.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    const auto& imu = rig->imus[0].turnOnBias;
+    EXPECT_NEAR(imu.gyro[0], 0.5 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(imu.gyro[1], -M_PI / 180, 1e-12);
+    EXPECT_NEAR(imu.accel[0], 20 * 9.80665e-3, 1e-12);
+    EXPECT_NEAR(imu.accel[2], -10 * 9.80665e-3, 1e-12);
+    const auto& avia = rig->lidars[0].livox.simulator.imuBias;
+    EXPECT_NEAR(avia.gyro[2], 2 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(avia.accel[0], -5 * 9.80665e-3, 1e-12);
+    // Left out: none, as before.
+    const auto plain = parseRigDescription(kMinimalRig, "rig.yaml");
+    ASSERT_TRUE(plain.isOk());
+    EXPECT_EQ(plain->imus[0].turnOnBias.gyro, (std::array<double, 3>{0, 0, 0}));
+
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "    accel_bias_mg: [500, 0, 0]\n").find("out of range [-200, 200]"),
+              std::string::npos);
+    EXPECT_NE(errorOf(std::string(kMinimalRig) + "    gyro_bias_deg_s: [1, 2]\n").find("gyro_bias_deg_s"),
+              std::string::npos);
+    const std::string real = "rig: r\nimus:\n  - name: imu\n    driver: canimu\n    gyro_bias_deg_s: [1, 0, 0]\n"
+                             "    can:\n      interface: can0\n";
+    EXPECT_NE(errorOf(real).find("only a simulated IMU"), std::string::npos);
 }
 
 TEST(RigDescription, AravisCameraSettingsAreReadAndChecked) {

@@ -349,4 +349,37 @@ TEST(SimImuInTheWorld, IntegrationDriftsOnlyAsItsNoisePredicts) {
     EXPECT_LT(integrate(ng, na), 4 * std::sqrt(3.0) * sigma);
 }
 
+
+// A turn-on bias is an offset in the IMU's own frame, the same in every sample while the rig
+// walks and turns (the walk adds nothing here: no bias walk), on top of the very motion the
+// IMU without it measures; the white noise comes on top of both, sample for sample the same.
+TEST(SimImuInTheWorld, ATurnOnBiasOffsetsEverySampleInTheImusFrame) {
+    const auto world = walkIn("room", 5);
+    core::ImuDescription d;
+    d.name = "imu";
+    d.rateHz = 200;
+    d.gyroNoise = 0.00016, d.accelNoise = 0.0016;
+    d.extrinsic.rotationRpyDeg = {0, 0, 90};  // the IMU's frame is not the body's
+    const core::Stamp start = world->origin() + std::chrono::seconds(4);
+    SimImu plainImu(d, world);
+    d.turnOnBias.gyro = {0.01, -0.02, 0.005};
+    d.turnOnBias.accel = {0.2, 0, -0.1};
+    SimImu biasedImu(d, world);
+    const auto plain = produce<core::Imu>(plainImu, start, 400);
+    const auto biased = produce<core::Imu>(biasedImu, start, 400);
+    ASSERT_EQ(plain.size(), biased.size());
+    double worst = 0;
+    for (size_t k = 0; k < plain.size(); ++k) {
+        const auto& p = *plain[k];
+        const auto& b = *biased[k];
+        worst = std::max({worst, std::abs(b.angularVelocity.x - p.angularVelocity.x - 0.01),
+                          std::abs(b.angularVelocity.y - p.angularVelocity.y + 0.02),
+                          std::abs(b.angularVelocity.z - p.angularVelocity.z - 0.005),
+                          std::abs(b.linearAcceleration.x - p.linearAcceleration.x - 0.2),
+                          std::abs(b.linearAcceleration.y - p.linearAcceleration.y),
+                          std::abs(b.linearAcceleration.z - p.linearAcceleration.z + 0.1)});
+    }
+    EXPECT_LT(worst, 1e-9);
+}
+
 }  // namespace livgm::drivers::sim

@@ -36,6 +36,15 @@ struct SimulatedClock {
     }
 };
 
+// A simulated IMU's offsets at power-on, in its own frame: what a real MEMS IMU adds to every
+// sample until an estimator learns it (the BMI088's data sheet gives ±1 °/s and ±20 mg as
+// typical, unconfirmed here), and where its bias random walk starts. Zero by default, as the
+// simulators were before 2026-12-25.
+struct ImuTurnOnBias {
+    std::array<double, 3> gyro{};   // rad/s
+    std::array<double, 3> accel{};  // m/s²
+};
+
 // A simulated Avia that the recorder starts in-process, so the livox driver talks to it over
 // real UDP on loopback exactly as it would to the device.
 struct SimulatedAvia {
@@ -49,6 +58,7 @@ struct SimulatedAvia {
     // mapped worse than the generated walk until the LIO's plane fit of 2026-12-24; since then
     // they map as well (README), and the default can follow once more recordings say so.
     std::string imuNoise = "none";
+    ImuTurnOnBias imuBias;  // of its built-in IMU, with either noise setting
 };
 
 // Settings of the livox driver (Livox SDK 1 over UDP).
@@ -107,6 +117,7 @@ struct ImuDescription {
     double accelNoise = 0;     // m/s²/√Hz
     double gyroBiasWalk = 0;   // rad/s²/√Hz, bias random walk
     double accelBiasWalk = 0;  // m/s³/√Hz
+    ImuTurnOnBias turnOnBias;  // simulated IMUs only (driver sim, or canimu's simulator twin)
     Extrinsic extrinsic;
     Duration timeOffset{0};  // as for LidarDescription
     CanImuSettings can;      // driver "canimu" only

@@ -30,6 +30,7 @@ struct SimulatedAviaSpec {
     bool ppsFromSync = false;
     core::SimulatedClock clock;  // of its timestamps with time_sync none
     bool imuNoise = false;       // its IMU with the BMI088's noise (aviaBuiltInImu), or exact
+    core::ImuTurnOnBias imuBias;  // its IMU's offsets, added with either setting
 };
 
 class SimulatedAvia : public Device {
@@ -53,7 +54,7 @@ core::Result<std::unique_ptr<SimulatedAvia>> createSimulatedAvia(const Simulated
 
 // The Avia's built-in BMI088 as the simulators measure it, in `sim world` and in this device's
 // IMU packets alike: 200 Hz, white noise from the BMI088 data sheet (gyro 0.014 °/s/√Hz,
-// accelerometer 175 µg/√Hz), mounted where the LiDAR is.
-core::ImuDescription aviaBuiltInImu(const core::Extrinsic& lidarExtrinsic);
+// accelerometer 175 µg/√Hz), mounted where the LiDAR is, with the rig file's turn-on offsets.
+core::ImuDescription aviaBuiltInImu(const core::Extrinsic& lidarExtrinsic, const core::ImuTurnOnBias& bias);
 
 }  // namespace livgm::drivers
