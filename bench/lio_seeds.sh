@@ -4,13 +4,16 @@
 # `livgm lio` on each and reports the ATE RMSE per session, the worst per scene and how many
 # exceed the issue's limits (room and courtyard 5 cm, corridor 30 cm). Sessions already in
 # OUT_DIR are reused, so a change to the LIO is re-evaluated without regenerating them.
-# Usage: bench/lio_seeds.sh BUILD_DIR OUT_DIR [FIRST_SEED [COUNT [SCENES...]]]
+# Usage: [RIG=FILE] [LIO_ARGS=...] bench/lio_seeds.sh BUILD_DIR OUT_DIR [FIRST_SEED [COUNT [SCENES...]]]
+# RIG: the rig file to generate with (hw/rigs/sim_lidar_imu.yaml by default), e.g. one whose
+# IMU has a turn-on bias; LIO_ARGS: options for each `livgm lio` (bench/lio_imu_bias.sh).
 set -euo pipefail
 build=$1 out=$2 first=${3:-1} count=${4:-8}
 shift $(($# < 4 ? $# : 4))
 scenes=("$@")
 [[ ${#scenes[@]} -eq 0 ]] && scenes=(room courtyard corridor)
 here=$(cd "$(dirname "$0")/.." && pwd)
+rig=${RIG:-$here/hw/rigs/sim_lidar_imu.yaml}
 livgm=$build/apps/livgm
 jobs=$(nproc)
 mkdir -p "$out"
@@ -22,7 +25,7 @@ for scene in "${scenes[@]}"; do
     for ((seed = first; seed < first + count; ++seed)); do
         [[ -n $(session_of "$scene" "$seed") ]] && continue
         while (($(jobs -r | wc -l) >= jobs)); do wait -n; done
-        "$livgm" sim world --scene "$scene" --rig "$here/hw/rigs/sim_lidar_imu.yaml" \
+        "$livgm" sim world --scene "$scene" --rig "$rig" \
             --trajectory handheld_walk --duration 60s --seed "$seed" --out "$out/$scene-$seed" \
             >/dev/null 2>"$out/$scene-$seed.gen.err" &
     done
@@ -32,7 +35,8 @@ wait
 evaluate() {
     local scene=$1 seed=$2 session
     session=$(session_of "$scene" "$seed")
-    "$livgm" lio "$session" >/dev/null 2>"$out/$scene-$seed.lio.err" || { echo "$scene $seed lio-failed"; return; }
+    # shellcheck disable=SC2086 # LIO_ARGS is a list of options
+    "$livgm" lio "$session" ${LIO_ARGS:-} >/dev/null 2>"$out/$scene-$seed.lio.err" || { echo "$scene $seed lio-failed"; return; }
     "$livgm" eval traj --gt "$session/gt/trajectory.tum" --est "$session/map/trajectory.tum" --json |
         node -e 'const j=JSON.parse(require("fs").readFileSync(0));
                  const s=require(process.argv[3]).summary;

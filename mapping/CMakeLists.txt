@@ -18,6 +18,7 @@ add_library(livgm_mapping STATIC
     log/session_reader.cpp
     lio/ieskf.cpp
     lio/lidar_inertial_odometry.cpp
+    lio/second_start.cpp
     lio/motion_bootstrap.cpp
     voxelmap/plane_ply.cpp
     voxelmap/voxel_map.cpp

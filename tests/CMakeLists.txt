@@ -88,6 +88,10 @@ add_test(NAME lio_accuracy
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_accuracy.sh $<TARGET_FILE:livgm>
             ${CMAKE_CURRENT_BINARY_DIR}/work/lio)
 set_tests_properties(lio_accuracy PROPERTIES FIXTURES_REQUIRED lio_sessions)
+# The LIO on an IMU with offsets at power-on, as real ones have: it maps as well and reports them.
+add_test(NAME lio_imu_bias
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_imu_bias.sh $<TARGET_FILE:livgm>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work/lio_imu_bias)
 # Issue 11, point 2: the LIO joins each 60 s walk at 10 moments of a seeded draw, never still.
 add_test(NAME lio_moving_start
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/lio_moving_start.sh ${CMAKE_BINARY_DIR}

@@ -32,6 +32,7 @@ struct LioOptions {
     int maxPlanePoints = 50;
     int iterations = 5;
     double sigmaGate = 3;
+    double secondStartAfter = 8;
     std::string from = "0";  // start this far into the log
 };
 
@@ -56,6 +57,7 @@ int runLio(const LioOptions& options) {
     config.keptPointsCellM = options.pointsCell;
     config.maxIterations = options.iterations;
     config.map.sigmaGate = options.sigmaGate;
+    config.secondStartAfterSeconds = options.secondStartAfter;
     if (options.planarity == "eta") {
         config.map.planarity = mapping::PlanarityTest::Eta;
     } else if (options.planarity != "eigenvalue") {
@@ -156,6 +158,11 @@ Command addLioCommand(CLI::App& app) {
         ->capture_default_str();
     app.add_option("--sigma-gate", options->sigmaGate,
                    "A point matches a plane only within this many standard deviations")
+        ->capture_default_str();
+    app.add_option("--second-start-after", options->secondStartAfter,
+                   "After a still start, start again from it this long after, with the "
+                   "accelerometer offset learnt meanwhile, s (0: one start)")
+        ->check(CLI::Range(0.0, 60.0))
         ->capture_default_str();
     app.footer(
         "Writes trajectory.tum (body frame at the end of each scan), voxel_planes.ply and "

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numeric>
 
@@ -37,8 +38,25 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("mean_ms", ms.empty() ? 0.0 : std::accumulate(ms.begin(), ms.end(), 0.0) / ms.size())
         .field("p99_ms", percentile(ms, 0.99))
         .field("degenerate_scans", uint64_t{degenerate})
-        .field("map_roots", uint64_t{lio.map().rootCount()})
-        .endObject();
+        .field("map_roots", uint64_t{lio.map().rootCount()});
+    // The IMU's offsets as the filter last had them, in the IMU's frame and the data sheets'
+    // units: a field check of the IMU (a BMI088 is typically within 1 °/s and 20 mg).
+    j.key("imu_bias");
+    if (const mapping::NavState* x = lio.state()) {
+        const auto three = [&j](const Eigen::Vector3d& v, double unit) {
+            j.beginArray();
+            for (int k = 0; k < 3; ++k) j.value(v[k] / unit);
+            j.endArray();
+        };
+        j.beginObject().key("gyro_deg_s");
+        three(x->gyroBias, M_PI / 180);
+        j.key("accel_mg");
+        three(x->accelBias, 9.80665e-3);
+        j.endObject();
+    } else {
+        j.null();
+    }
+    j.endObject();
     j.key("warnings")
         .beginObject()
         .field("empty_scans", w.emptyScans)
@@ -54,7 +72,10 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("start_retries", w.startRetries)
         .field("abandoned_starts", w.abandonedStarts)
         .field("abandoned_why", w.abandonedWhy)
-        .endObject();
+        .field("second_start", w.secondStart);
+    j.key("first_start_accel_bias_mg").beginArray();
+    for (int k = 0; k < 3; ++k) j.value(w.firstStartAccelBiasMg[k]);
+    j.endArray().endObject();
     j.key("memory").beginArray();
     for (const auto& m : memory) {
         j.beginObject()

@@ -37,6 +37,7 @@ void LidarInertialOdometry::consume(const core::Message& message) {
 }
 
 void LidarInertialOdometry::addImu(const core::Imu& imu) {
+    keepForSecondStart(imu, imu.header.stamp.nanoseconds());
     const ImuSample s{imu.header.stamp.nanoseconds(), toEigen(imu.linearAcceleration),
                       toEigen(imu.angularVelocity)};
     if (!s.accel.allFinite() || !s.gyro.allFinite()) {
@@ -54,9 +55,11 @@ void LidarInertialOdometry::addImu(const core::Imu& imu) {
     haveImu_ = true;
     if (!filter_) initialise();
     processReadyScans();
+    makeSecondStartIfDue();
 }
 
 void LidarInertialOdometry::addScan(const core::PointCloud& scan) {
+    keepForSecondStart(scan, scan.header.stamp.nanoseconds());
     if (scan.points.empty()) {
         ++warnings_.emptyScans;
         return;
@@ -70,6 +73,7 @@ void LidarInertialOdometry::addScan(const core::PointCloud& scan) {
     lastScanEndNs_ = scan.header.stamp.nanoseconds() + last;
     scans_.push_back({scan, lastScanEndNs_});
     processReadyScans();
+    makeSecondStartIfDue();
 }
 
 void LidarInertialOdometry::processReadyScans() {
@@ -218,6 +222,7 @@ bool LidarInertialOdometry::startFromMotion() {
         abandonableUntilNs_ = result.poses.back().stampNs +
                               static_cast<int64_t>(config_.abandonStartWithinSeconds * 1e9);
     startedStill_ = false;
+    stopKeeping();  // a start from motion has its own way to settle (movingStartAccelSigma)
     warnings_.movingStart = true;
     warnings_.startedFromScans = true;
     warnings_.scansWithoutImu += beforeImu;
@@ -270,9 +275,25 @@ void LidarInertialOdometry::startFilter(size_t first, size_t last, bool still) {
     // At rest the accelerometer measures -gravity: it points up. Yaw is free; keep it zero.
     x.rotation =
         Eigen::Quaterniond::FromTwoVectors(accel, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    x.gravity = Eigen::Vector3d(0, 0, -accel.norm());
-    // A rig that moves gives no gyro bias; the filter finds it later.
-    if (still) x.gyroBias = gyro;
+    // A still rig's accelerometer reads gravity plus its own offset. Along the vertical the two
+    // part by gravity's known size (a 20 mg offset there had gone into gravity, 1 % too large,
+    // and the filter unlearnt it over a minute); across it the offset only tilts the start, and
+    // the filter finds it once the rig turns. A rig that moves gives neither, nor a gyro bias.
+    x.gravity = Eigen::Vector3d(0, 0, -(still ? config_.gravityMS2 : accel.norm()));
+    if (still) {
+        x.gyroBias = gyro;
+        x.accelBias = accel.normalized() * (accel.norm() - config_.gravityMS2);
+        if (learntAccelBias_) {
+            // The second start: the offset the first one learnt, and the tilt it leaves.
+            x.accelBias = *learntAccelBias_;
+            x.rotation = Eigen::Quaterniond::FromTwoVectors(accel - x.accelBias, Eigen::Vector3d::UnitZ())
+                             .toRotationMatrix();
+        } else if (keeping_) {
+            secondStartFromNs_ = imu_[last].stampNs;
+        }
+    } else {
+        stopKeeping();
+    }
     startedStill_ = still;
     warnings_.movingStart = !still;
     stillStartNs_ = imu_[first].stampNs;

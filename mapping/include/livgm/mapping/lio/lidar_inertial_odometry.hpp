@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <variant>
 #include <vector>
 
 #include "livgm/core/messages.hpp"
@@ -45,9 +46,10 @@ struct LioConfig {
     // this long after the first IMU sample; then the IMU alone starts it.
     double maxWaitForMotionStartSeconds = 10.0;
     double movingStartRetrySeconds = 0.5;
-    // Gravity's size where the rig was never still: the mean specific force of a walk is not
-    // it (a 2 s walk's came out 1 % high), so the local value is given (9.78 at the equator to
-    // 9.83 at the poles; the filter refines it a little).
+    // Gravity's size, the local value (9.78 at the equator to 9.83 at the poles; the filter
+    // refines it a little). Where the rig was never still, the mean specific force of a walk
+    // is not it (a 2 s walk's came out 1 % high). Where it was, that mean is gravity plus the
+    // accelerometer's offset: what it exceeds this by is the offset along the vertical.
     double gravityMS2 = 9.81;
     // After a start from motion the accelerometer noise is taken as this (m/s^2/sqrt(Hz)) for
     // this long: the start's velocity, gravity and accelerometer bias come from a short walk,
@@ -55,6 +57,20 @@ struct LioConfig {
     // 90 moving starts of bench/lio_moving_start.sh ended 12-54 cm off; with 1e-2, one).
     double movingStartAccelSigma = 1e-2;
     double movingStartSettleSeconds = 10;
+    // A still start knows the accelerometer's offset along the vertical (gravityMS2) but not
+    // across it, where it only tilts the start until the rig turns and sways. The map of the
+    // first seconds is built while the filter learns it, and keeps what that got wrong: with
+    // 20 mg across, a 30 s room walk mapped 3.4 cm off instead of 0.95. So the LIO keeps every
+    // message from the first on, and once the filter has learnt the offset (it has run at
+    // least secondStartAfterSeconds after a still start, and the offset across the vertical
+    // moved less than secondStartSettledMg over the last secondStartSettledSeconds) it starts
+    // again from the same moment with that offset, over the same messages; at the latest
+    // secondStartLatestSeconds after the start, with what it has by then. The Avia's scans
+    // are 5.8 MB a second, so the messages kept peak at 60-130 MB, then go. 0: one start only.
+    double secondStartAfterSeconds = 8;
+    double secondStartLatestSeconds = 20;
+    double secondStartSettledMg = 1;
+    double secondStartSettledSeconds = 3;
     // A start from motion whose filter meets a scan that fixes almost nothing (a blank wall
     // at arm's length: position conditioning under abandonStartBelow) within this long of
     // starting has not yet settled the velocity, gravity and biases that the IMU alone must
@@ -108,6 +124,10 @@ struct LioWarnings {
     uint64_t startRetries = 0;     // times the start's window moved on (movingStartRetrySeconds)
     uint64_t abandonedStarts = 0;  // moving starts dropped for a blank scan soon after them
     std::string abandonedWhy;      // the last
+    // A still start made again with the accelerometer offset the first one learnt
+    // (LioConfig::secondStartAfterSeconds), and that offset, mg in the IMU's frame.
+    bool secondStart = false;
+    Eigen::Vector3d firstStartAccelBiasMg = Eigen::Vector3d::Zero();
 };
 
 class LidarInertialOdometry {
@@ -128,6 +148,9 @@ class LidarInertialOdometry {
     // The registered, undistorted points kept (see LioConfig::keptPointsCellM), world frame.
     const std::vector<Eigen::Vector3f>& keptPoints() const { return keptPoints_; }
     bool initialised() const { return filter_.has_value(); }
+    // The filter's state after the last scan (its biases: what the IMU's offsets came out as);
+    // none before initialisation.
+    const NavState* state() const { return filter_ ? &filter_->state() : nullptr; }
     const LioConfig& config() const { return config_; }
 
   private:
@@ -161,6 +184,23 @@ class LidarInertialOdometry {
     static constexpr double kGapAcceleration = 2.0;  // m/s^2
     // Propagates the filter to `untilNs`, using and consuming the IMU samples up to it.
     std::vector<PoseAt> propagateTo(int64_t untilNs);
+    // The second start (LioConfig::secondStartAfterSeconds, second_start.cpp): every message
+    // is kept as it came, until the first start has learnt the offset or cannot.
+    using KeptMessage = std::variant<core::Imu, core::PointCloud>;
+    void keepForSecondStart(KeptMessage message, int64_t stampNs);
+    void stopKeeping();
+    // Once per scan: whether the offset across the vertical has settled (or time is up).
+    bool learntTheAccelBias();
+    void makeSecondStartIfDue();
+    int64_t lastBiasLookNs_ = 0;
+    std::vector<KeptMessage> kept_;
+    bool keeping_ = true;
+    int64_t keptFromNs_ = -1;
+    int64_t secondStartFromNs_ = 0;  // the still start's filter time; 0: no second start due
+    // The offset across the vertical (IMU frame) after each scan of the last
+    // secondStartSettledSeconds, to tell when it has settled.
+    std::deque<std::pair<int64_t, Eigen::Vector3d>> recentAccelBias_;
+    std::optional<Eigen::Vector3d> learntAccelBias_;  // the second start's
 
     LioConfig config_;
     VoxelMap map_;
