@@ -72,7 +72,9 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("start_retries", w.startRetries)
         .field("abandoned_starts", w.abandonedStarts)
         .field("abandoned_why", w.abandonedWhy)
-        .field("second_start", w.secondStart);
+        .field("second_start", w.secondStart)
+        .field("second_start_ms", w.secondStartMs)
+        .field("second_start_replayed_s", w.secondStartReplayedSeconds);
     j.key("first_start_accel_bias_mg").beginArray();
     for (int k = 0; k < 3; ++k) j.value(w.firstStartAccelBiasMg[k]);
     j.endArray().endObject();

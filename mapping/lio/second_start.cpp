@@ -2,6 +2,7 @@
 // The LIO's second start (LioConfig::secondStartAfterSeconds): the first seconds of a still
 // start made again, once the filter has learnt the accelerometer's offset across the vertical.
 #include <algorithm>
+#include <chrono>
 
 #include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
 
@@ -54,7 +55,9 @@ void LidarInertialOdometry::makeSecondStartIfDue() {
     if (!secondStartFromNs_ || !filter_ || filterTimeNs_ <= lastBiasLookNs_) return;
     lastBiasLookNs_ = filterTimeNs_;
     if (!learntTheAccelBias()) return;
+    const auto started = std::chrono::steady_clock::now();
     const Eigen::Vector3d learnt = filter_->state().accelBias;
+    const double replayed = (filterTimeNs_ - keptFromNs_) * 1e-9;
     std::vector<KeptMessage> messages = std::move(kept_);
     // Everything the first start built goes: map, trajectory, points, counts. The same messages
     // then make them again (and count the same warnings), from a start that knows the offset.
@@ -70,6 +73,9 @@ void LidarInertialOdometry::makeSecondStartIfDue() {
     }
     warnings_.secondStart = true;
     warnings_.firstStartAccelBiasMg = learnt / kMilliG;
+    warnings_.secondStartMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    warnings_.secondStartReplayedSeconds = replayed;
 }
 
 }  // namespace livgm::mapping

@@ -128,6 +128,10 @@ struct LioWarnings {
     // (LioConfig::secondStartAfterSeconds), and that offset, mg in the IMU's frame.
     bool secondStart = false;
     Eigen::Vector3d firstStartAccelBiasMg = Eigen::Vector3d::Zero();
+    // What making it again took, in one go (the per-scan times count the second pass only):
+    // the kept messages' replay, and the seconds of data they spanned.
+    double secondStartMs = 0;
+    double secondStartReplayedSeconds = 0;
 };
 
 class LidarInertialOdometry {
