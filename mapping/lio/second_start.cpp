@@ -74,7 +74,8 @@ void LidarInertialOdometry::makeSecondStartIfDue() {
     warnings_.secondStart = true;
     warnings_.firstStartAccelBiasMg = learnt / kMilliG;
     warnings_.secondStartMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     warnings_.secondStartReplayedSeconds = replayed;
 }
 
