@@ -72,12 +72,19 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("start_retries", w.startRetries)
         .field("abandoned_starts", w.abandonedStarts)
         .field("abandoned_why", w.abandonedWhy)
-        .field("second_start", w.secondStart)
-        .field("second_start_ms", w.secondStartMs)
-        .field("second_start_replayed_s", w.secondStartReplayedSeconds);
-    j.key("first_start_accel_bias_mg").beginArray();
-    for (int k = 0; k < 3; ++k) j.value(w.firstStartAccelBiasMg[k]);
-    j.endArray().endObject();
+        .endObject();
+    // null: one start (a moving one, or the session ended first, or --second-start-after 0).
+    j.key("second_start");
+    if (const auto& second = lio.secondStart()) {
+        j.beginObject().key("first_start_accel_bias_mg").beginArray();
+        for (int k = 0; k < 3; ++k) j.value(second->firstStartAccelBiasMg[k]);
+        j.endArray()
+            .field("replayed_s", second->replayedSeconds)
+            .field("replay_ms", second->milliseconds)
+            .endObject();
+    } else {
+        j.null();
+    }
     j.key("memory").beginArray();
     for (const auto& m : memory) {
         j.beginObject()

@@ -71,12 +71,12 @@ void LidarInertialOdometry::makeSecondStartIfDue() {
             addScan(std::get<core::PointCloud>(message));
         }
     }
-    warnings_.secondStart = true;
-    warnings_.firstStartAccelBiasMg = learnt / kMilliG;
-    warnings_.secondStartMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
-    warnings_.secondStartReplayedSeconds = replayed;
+    SecondStartReport report;
+    report.firstStartAccelBiasMg = learnt / kMilliG;
+    report.replayedSeconds = replayed;
+    report.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    secondStart_ = report;
 }
 
 }  // namespace livgm::mapping

@@ -26,7 +26,7 @@ ate_of() {
     "$livgm" eval traj --gt "$session/gt/trajectory.tum" --est "$1/trajectory.tum" --json |
         node -e 'console.log(JSON.parse(require("fs").readFileSync(0)).ate_rmse_m)'
 }
-second_start_of() { node -e 'console.log(require(process.argv[1]).warnings.second_start)' "$1/lio_stats.json"; }
+second_start_of() { node -e 'console.log(require(process.argv[1]).second_start !== null)' "$1/lio_stats.json"; }
 # One start only: the map of the first seconds is built while the filter learns the offset.
 "$livgm" lio "$session" --out "$work/one" --second-start-after 0 >/dev/null 2>"$work/one.err"
 check "livgm lio --second-start-after 0 exits 0 ($(tail -1 "$work/one.err"))" test $? -eq 0

@@ -124,14 +124,15 @@ struct LioWarnings {
     uint64_t startRetries = 0;     // times the start's window moved on (movingStartRetrySeconds)
     uint64_t abandonedStarts = 0;  // moving starts dropped for a blank scan soon after them
     std::string abandonedWhy;      // the last
-    // A still start made again with the accelerometer offset the first one learnt
-    // (LioConfig::secondStartAfterSeconds), and that offset, mg in the IMU's frame.
-    bool secondStart = false;
-    Eigen::Vector3d firstStartAccelBiasMg = Eigen::Vector3d::Zero();
-    // What making it again took, in one go (the per-scan times count the second pass only):
-    // the kept messages' replay, and the seconds of data they spanned.
-    double secondStartMs = 0;
-    double secondStartReplayedSeconds = 0;
+};
+
+// A still start made again with the accelerometer offset the first one learnt
+// (LioConfig::secondStartAfterSeconds): not a fault, the LIO's normal way.
+struct SecondStartReport {
+    Eigen::Vector3d firstStartAccelBiasMg = Eigen::Vector3d::Zero();  // learnt, IMU frame
+    double replayedSeconds = 0;  // of data made again from the still moment
+    // What the replay took, in one go (the per-scan times count the second pass only).
+    double milliseconds = 0;
 };
 
 class LidarInertialOdometry {
@@ -155,6 +156,7 @@ class LidarInertialOdometry {
     // The filter's state after the last scan (its biases: what the IMU's offsets came out as);
     // none before initialisation.
     const NavState* state() const { return filter_ ? &filter_->state() : nullptr; }
+    const std::optional<SecondStartReport>& secondStart() const { return secondStart_; }
     const LioConfig& config() const { return config_; }
 
   private:
@@ -205,6 +207,7 @@ class LidarInertialOdometry {
     // secondStartSettledSeconds, to tell when it has settled.
     std::deque<std::pair<int64_t, Eigen::Vector3d>> recentAccelBias_;
     std::optional<Eigen::Vector3d> learntAccelBias_;  // the second start's
+    std::optional<SecondStartReport> secondStart_;
 
     LioConfig config_;
     VoxelMap map_;
