@@ -5,11 +5,11 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <numeric>
 
 #include "livgm/core/json_writer.hpp"
+#include "livgm/core/units.hpp"
 #include "livgm/mapping/eval/tum_trajectory.hpp"
 #include "livgm/mapping/voxelmap/plane_ply.hpp"
 #include "livgm/sim/world.hpp"
@@ -41,17 +41,17 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
         .field("map_roots", uint64_t{lio.map().rootCount()});
     // The IMU's offsets as the filter last had them, in the IMU's frame and the data sheets'
     // units: a field check of the IMU (a BMI088 is typically within 1 °/s and 20 mg).
+    const auto three = [&j](const Eigen::Vector3d& v, double unit) {
+        j.beginArray();
+        for (int k = 0; k < 3; ++k) j.value(v[k] / unit);
+        j.endArray();
+    };
     j.key("imu_bias");
     if (const mapping::NavState* x = lio.state()) {
-        const auto three = [&j](const Eigen::Vector3d& v, double unit) {
-            j.beginArray();
-            for (int k = 0; k < 3; ++k) j.value(v[k] / unit);
-            j.endArray();
-        };
         j.beginObject().key("gyro_deg_s");
-        three(x->gyroBias, M_PI / 180);
+        three(x->gyroBias, core::kDegree);
         j.key("accel_mg");
-        three(x->accelBias, 9.80665e-3);
+        three(x->accelBias, core::kMilliG);
         j.endObject();
     } else {
         j.null();
@@ -76,10 +76,9 @@ core::Status writeStats(const std::string& path, const mapping::LidarInertialOdo
     // null: one start (a moving one, or the session ended first, or --second-start-after 0).
     j.key("second_start");
     if (const auto& second = lio.secondStart()) {
-        j.beginObject().key("first_start_accel_bias_mg").beginArray();
-        for (int k = 0; k < 3; ++k) j.value(second->firstStartAccelBiasMg[k]);
-        j.endArray()
-            .field("replayed_s", second->replayedSeconds)
+        j.beginObject().key("first_start_accel_bias_mg");
+        three(second->firstStartAccelBiasMg, 1);
+        j.field("replayed_s", second->replayedSeconds)
             .field("replay_ms", second->milliseconds)
             .endObject();
     } else {

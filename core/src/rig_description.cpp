@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "livgm/core/rig_description.hpp"
+#include "livgm/core/units.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -51,7 +52,6 @@ std::string readIpv4(ConfigMap& map, const std::string& key, const std::string& 
 // A simulated IMU's turn-on bias from two optional keys of three numbers each, in °/s and mg
 // (the units of data sheets), up to ten times the BMI088's typical offsets.
 ImuTurnOnBias readTurnOnBias(ConfigMap& map, const std::string& gyroKey, const std::string& accelKey) {
-    constexpr double kDegree = 3.14159265358979323846 / 180, kMilliG = 9.80665e-3;
     ImuTurnOnBias bias;
     const auto gyro = map.optionalNumbers(gyroKey, 3, -10, 10, {0, 0, 0});
     const auto accel = map.optionalNumbers(accelKey, 3, -200, 200, {0, 0, 0});

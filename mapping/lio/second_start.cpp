@@ -4,12 +4,11 @@
 #include <algorithm>
 #include <chrono>
 
+#include "livgm/core/units.hpp"
 #include "livgm/mapping/lio/lidar_inertial_odometry.hpp"
 
 namespace livgm::mapping {
-namespace {
-constexpr double kMilliG = 9.80665e-3;  // m/s²
-}  // namespace
+using core::kMilliG;
 
 void LidarInertialOdometry::keepForSecondStart(KeptMessage message, int64_t stampNs) {
     if (!keeping_) return;
