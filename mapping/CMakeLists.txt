@@ -10,6 +10,7 @@ add_library(livgm_mapping STATIC
     gaussians/initialisation.cpp
     gaussians/keyframes.cpp
     gaussians/colour_init.cpp
+    gaussians/lidar_depth.cpp
     gaussians/trainer.cpp
     gaussians/densifier.cpp
     gaussians/train_checkpoint.cpp

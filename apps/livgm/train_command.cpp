@@ -19,6 +19,7 @@
 #include "livgm/mapping/gaussians/colour_init.hpp"
 #include "livgm/mapping/gaussians/gaussian_ply.hpp"
 #include "livgm/mapping/gaussians/initialisation.hpp"
+#include "livgm/mapping/gaussians/lidar_depth.hpp"
 #include "livgm/mapping/gaussians/train_checkpoint.hpp"
 #include "livgm/mapping/gaussians/trainer.hpp"
 #include "livgm/mapping/gaussians/vision_points.hpp"
@@ -47,6 +48,7 @@ struct TrainCommandOptions {
     bool resume = false;
     double memoryBudgetMb = 1024;
     std::string background = "learn";
+    double depthWeight = 0;
 };
 
 // --background: learn (from the frames' mean colour), mean (fixed there) or R,G,B (fixed).
@@ -235,6 +237,8 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
     to.memoryBudgetBytes = size_t(o.memoryBudgetMb * 1024 * 1024);
     to.learnBackground = background.learn;
     to.background = background.colour;
+    // The LiDAR's depth holds a map that starts from the LiDAR; a vision-only start has none.
+    if (setup.init == "lidar") to.depthWeight = o.depthWeight;
     // The start as training sees it: on the background it starts from (a resumed map has its own).
     if (!o.resume) g::setStartingBackground(cloud, in.training, to);
     out.before = meanOf(g::framePsnr(cloud, in.heldOut, pool));
@@ -280,6 +284,7 @@ core::Result<CaseOutcome> trainInto(const TrainInputs& in, const TrainCommandOpt
             .field("optimise_positions", setup.positions)
             .field("optimise_shape", setup.shape)
             .field("refine_poses", setup.refinePoses)
+            .field("depth_weight", to.depthWeight)
             .field("gaussians_initial", uint64_t{out.initial})
             .field("gaussians", uint64_t{out.final})
             .field("densify", o.densify && setup.positions)
@@ -360,9 +365,23 @@ int train(const TrainCommandOptions& o, bool initGiven) {
         return fail(2, "--init: '" + o.init + "' is not one of " + kInits);
     const bool needVision =
         !o.resume && std::any_of(runs.begin(), runs.end(), [](const TrainCase& c) { return c.init == "vision"; });
+    const bool lidarDepth = o.depthWeight > 0 && std::any_of(runs.begin(), runs.end(), [](const TrainCase& c) {
+        return c.init == "lidar";
+    });
+    if (o.depthWeight > 0 && !lidarDepth)
+        return fail(2, "--depth-weight holds a map that starts from the LiDAR's points to the LiDAR's depth; this run "
+                       "starts from " + runs.front().init + " points (leave --depth-weight out, or train a LiDAR start: "
+                       "--init lidar, or cases II to IV)");
     core::WorkerPool pool(o.threads);
     auto inputs = loadInputs(o, map, needVision, pool);
     if (!inputs.isOk()) return fail(2, inputs.status().message());
+    if (lidarDepth) {
+        const double share =
+            g::attachLidarDepth(inputs->training, g::gaussiansFromPlanePoints(inputs->points), pool);
+        spdlog::info("train: the LiDAR's depth covers {:.0f} % of the training frames' pixels (weight {}, for "
+                     "the LiDAR starts only)",
+                     100 * share, o.depthWeight);
+    }
     std::vector<CaseOutcome> outcomes;
     for (const auto& run : runs) {
         const std::string dir = o.caseName == "all" ? map + "/case_" + run.name : map;
@@ -419,6 +438,11 @@ Command addTrainCommand(CLI::App& app) {
                    "The colour where no Gaussian is (the sky, what no frame saw): learn (from the frames' "
                    "mean colour), mean (fixed there) or R,G,B in [0, 1] (fixed; 3DGS renders on 0,0,0). "
                    "The map keeps it")
+        ->capture_default_str();
+    app.add_option("--depth-weight", o->depthWeight,
+                   "Weight of a depth term that holds a LiDAR start to the depth of the LIO's surfaces "
+                   "(relative L1 on the rendered depth; 0: colour alone, as the paper)")
+        ->check(CLI::Range(0.0, 100.0))
         ->capture_default_str();
     app.footer(
         "The trainer: Adam with the 3DGS learning rates and the loss 0.8 L1 + 0.2 D-SSIM on the "

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "livgm/mapping/gaussians/lidar_depth.hpp"
 #include "livgm/mapping/gaussians/rasterizer.hpp"
 #include "livgm/mapping/gaussians/spherical_harmonics.hpp"
 #include "livgm/mapping/voxelmap/voxel_map.hpp"  // VoxelKeyHash
@@ -65,8 +66,7 @@ size_t colourUnseenFromNeighbours(GaussianCloud& cloud, const std::vector<int>& 
 ColourInitStats colourFromKeyframes(GaussianCloud& cloud, const std::vector<Keyframe>& frames,
                                     core::WorkerPool& pool, double toleranceM, double neighbourRadiusM) {
     // The surfaces as the map has them: every Gaussian nearly opaque, for the depth only.
-    GaussianCloud opaque = cloud;
-    std::fill(opaque.opacityLogit.begin(), opaque.opacityLogit.end(), std::log(0.95f / 0.05f));
+    const GaussianCloud opaque = opaqueSurfaces(cloud);
     Rasterizer raster(pool);
     const size_t n = cloud.size();
     std::vector<double> sum(3 * n, 0.0);

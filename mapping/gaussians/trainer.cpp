@@ -54,6 +54,27 @@ std::optional<std::string> firstNonFinite(const GaussianCloud& c) {
     return found;
 }
 
+// The depth term of TrainOptions::depthWeight on one render: returns its value and writes its
+// gradient with respect to Σ z·α·T. With r = S − D, L = w·mean(|r| / D) over the m pixels with a
+// depth, so ∂L/∂S = w·sign(r) / (m·D).
+double addDepthLoss(const RenderedImage<float>& image, const std::vector<float>& lidarDepth, double weight,
+                    std::vector<float>& depthGradient) {
+    const size_t n = lidarDepth.size();
+    depthGradient.assign(n, 0.0f);
+    const size_t m = size_t(std::count_if(lidarDepth.begin(), lidarDepth.end(), [](float d) { return d > 0; }));
+    if (m == 0) return 0;
+    const float scale = float(weight / double(m));
+    double sum = 0;
+    for (size_t p = 0; p < n; ++p) {
+        const float d = lidarDepth[p];
+        if (d <= 0) continue;
+        const float r = image.depthSum[p] - d;
+        sum += std::abs(r) / d;
+        depthGradient[p] = scale * (r > 0 ? 1.0f : r < 0 ? -1.0f : 0.0f) / d;
+    }
+    return weight * sum / double(m);
+}
+
 }  // namespace
 
 double sceneExtent(const std::vector<Keyframe>& frames) {
@@ -100,7 +121,7 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
     const double extent = sceneExtent(frames);
     std::mt19937_64 random(options.seed);
     std::vector<size_t> order;
-    std::vector<float> lossGradient, ssimGrad;
+    std::vector<float> lossGradient, ssimGrad, depthGradient;
     FloatImage rendered, target;
     // Structure control changes the structure: a case that keeps it fixed does not densify.
     const DensifyOptions& densify = options.densify;
@@ -183,6 +204,8 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
                 for (size_t k = 0; k < n; ++k) lossGradient[k] -= float(lambda) * ssimGrad[k];
             }
         }
+        const bool depthTerm = options.depthWeight > 0 && frame.depth.size() == image.depthSum.size();
+        if (depthTerm) loss += addDepthLoss(image, frame.depth, options.depthWeight, depthGradient);
         if (options.learnBackground) {
             // The background shows through what transmittance is left: ∂C/∂background = 1 − alpha.
             for (size_t c = 0; c < 3; ++c) {
@@ -192,7 +215,7 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
                 backgroundGradient[c] = float(sum);
             }
         }
-        raster.backward({lossGradient.data()}, gradients, options.refinePoses ? &poseGradient : nullptr,
+        raster.backward({lossGradient.data(), nullptr, depthTerm ? depthGradient.data() : nullptr}, gradients, options.refinePoses ? &poseGradient : nullptr,
                         densifying && it <= densifyLast ? &screen : nullptr);
         // A value that is not finite would spread through Adam into every parameter it
         // touches: stop here, before any step, and say where it came from.

@@ -114,6 +114,18 @@ check "an unknown --init is exit 2 ($(cat "$work/bad.err"))" test $rc -eq 2
 rc=$?
 check "a --background outside [0, 1] is exit 2 and says what it takes ($(cat "$work/badbg.err"))" \
     bash -c "test $rc -eq 2 && grep -q 'learn, mean or R,G,B' '$work/badbg.err'"
+# The LiDAR's depth as a training term: for a LiDAR start only, and said so.
+"$livgm" train "$session" --case I --depth-weight 0.1 >/dev/null 2>"$work/depthvision.err"
+rc=$?
+check "--depth-weight on a vision-only start is exit 2 and says why ($(cat "$work/depthvision.err"))" \
+    bash -c "test $rc -eq 2 && grep -q 'LiDAR start' '$work/depthvision.err'"
+mkdir -p "$work/depth" && cp "$session/map/trajectory.tum" "$session/map/points.ply" "$work/depth/"
+"$livgm" train "$session" --out "$work/depth" --iterations 20 --downscale 8 --depth-weight 0.1 >/dev/null 2>"$work/depth.err"
+rc=$?
+covered=$(grep -o "depth covers [0-9]* %" "$work/depth.err" | grep -o "[0-9]*")
+check "a LiDAR start trains with the LiDAR's depth over most of each frame (${covered:-no} % of the pixels)" \
+    holds "$rc === 0 && ${covered:-0} >= 50"
+check "train_stats.json records the depth weight" holds "$(json 'j.depth_weight' <"$work/depth/train_stats.json") === 0.1"
 sed 's/^cameras:.*$/cameras: []/' "$session/rig.yaml" | awk '/^cameras: \[\]/{print; skip=1; next} skip && /^[a-z]/{skip=0} !skip' >"$work/nocam.yaml"
 mkdir -p "$work/nocam" && cp "$work/nocam.yaml" "$work/nocam/rig.yaml"
 "$livgm" train "$work/nocam" >/dev/null 2>"$work/nocam.err"

@@ -46,7 +46,7 @@ livgm_unit_tests(livgm_livox_link_tests
     LABELS realtime)
 
 livgm_unit_tests(livgm_mapping_tests
-    SOURCES mapping/gaussian_colour_init_test.cpp mapping/gaussian_fit_test.cpp mapping/gaussian_init_test.cpp mapping/gaussian_train_test.cpp mapping/gaussian_densify_test.cpp mapping/gaussian_ply_test.cpp mapping/gaussian_raster_test.cpp
+    SOURCES mapping/gaussian_colour_init_test.cpp mapping/gaussian_depth_test.cpp mapping/gaussian_fit_test.cpp mapping/gaussian_init_test.cpp mapping/gaussian_train_test.cpp mapping/gaussian_densify_test.cpp mapping/gaussian_ply_test.cpp mapping/gaussian_raster_test.cpp
             mapping/vision_points_test.cpp
             mapping/image_metrics_test.cpp
             mapping/point_cloud_metrics_test.cpp

@@ -13,6 +13,8 @@
 #include "livgm/mapping/gaussians/train_checkpoint.hpp"
 #include "livgm/mapping/gaussians/trainer.hpp"
 
+#include "frames_along_x.hpp"
+
 namespace livgm::mapping::gaussians {
 namespace {
 
@@ -46,15 +48,7 @@ Scene stripes(core::WorkerPool& pool, bool checkered = false) {
         const Eigen::Vector3f palette[4] = {{0.1f, 0.3f, 0.8f}, {0.9f, 0.6f, 0.1f}, {0.2f, 0.8f, 0.3f}, {0.8f, 0.2f, 0.5f}};
         for (int k = 0; k < 3; ++k) s.truth.shOf(i)[k] = float((palette[cell](k) - 0.5) / kShC0);
     }
-    Rasterizer raster(pool);
-    for (float y : {-0.3f, 0.0f, 0.3f}) {
-        Keyframe f;
-        f.camera = {96, 72, 50, 50, 48, 36};
-        f.pose.rotation << 0, -1, 0, 0, 0, -1, 1, 0, 0;
-        f.pose.translation = -f.pose.rotation * Eigen::Vector3f(0, y, 0);
-        f.rgb = raster.forward(s.truth, f.camera, f.pose, {}).colour;
-        s.frames.push_back(f);
-    }
+    s.frames = testing::framesAlongX(s.truth, {96, 72, 50, 50, 48, 36}, pool);
     return s;
 }
 

@@ -20,6 +20,9 @@ struct Keyframe {
     PinholeCamera camera;     // at the training size
     CameraPose pose;          // camera_from_world, optical frame (x right, y down, z forward)
     std::vector<float> rgb;   // 3 planes of width × height, linear 0..1
+    // The LiDAR's depth (optical z, metres) per pixel, 0 where it has none; empty: the frame
+    // trains on colour alone (lidar_depth.hpp).
+    std::vector<float> depth;
 };
 
 struct KeyframeOptions {

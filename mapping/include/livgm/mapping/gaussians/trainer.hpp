@@ -28,6 +28,13 @@ struct TrainOptions {
     uint64_t seed = 1;
     int shIncreaseEvery = 1000;
     double lambdaDssim = 0.2;
+    // Weight of the depth term on frames that carry a LiDAR depth (Keyframe::depth, from
+    // lidar_depth.hpp): the mean over pixels with a depth D of |Σ z·α·T − D| / D, the rendered
+    // depth against the LiDAR's, relative (a near wall and a far one count alike). Transmittance
+    // left counts as depth 0: where the LiDAR saw a surface the map is opaque. (Counted as at
+    // the right depth instead, a map could meet the term by turning transparent.) 0: colour
+    // alone, as 3DGS.
+    double depthWeight = 0;
     // The paper's Table II cases choose which groups move.
     bool optimisePositions = true;
     bool optimiseShape = true;  // scales and rotations
@@ -56,7 +63,7 @@ struct TrainOptions {
 
 struct IterationStats {
     int iteration = 0;
-    double loss = 0;     // (1 − λ)·L1 + λ·(1 − SSIM), L1 the mean over pixels and channels
+    double loss = 0;     // (1 − λ)·L1 + λ·(1 − SSIM), L1 the mean over pixels and channels, + the depth term
     double seconds = 0;  // forward, backward and step
     size_t gaussians = 0;  // after this iteration
     size_t cloned = 0, split = 0, pruned = 0, heldBack = 0;  // by a densify round here
