@@ -82,7 +82,7 @@ LivoxSettings readLivox(ConfigMap& map) {
         livox.simulator.timeSync =
             sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
         livox.simulator.clock = readSimulatedClock(*sim);
-        livox.simulator.imuNoise = sim->optionalChoice("imu_noise", {"none", "bmi088"}, "none");
+        livox.simulator.imuNoise = sim->optionalChoice("imu_noise", {"none", "bmi088"}, "bmi088");
         livox.simulator.imuBias = readTurnOnBias(*sim, "imu_gyro_bias_deg_s", "imu_accel_bias_mg");
         if (!livox.simulator.clock.ideal() && livox.simulator.timeSync != "none") {
             sim->fail("clock", "a device synced by " + livox.simulator.timeSync +

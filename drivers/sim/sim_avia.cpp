@@ -426,8 +426,8 @@ void SimAvia::sendPoints(const DataSnapshot& s, core::Stamp start) {
 
 void SimAvia::sendImu(const DataSnapshot& s, core::Stamp t) {
     if (!s.session.imuOn) return;
-    // With imu_noise: bmi088 the BMI088's noise, as `sim world` writes it; otherwise the exact
-    // motion (see SimulatedAvia::imuNoise in rig_description.hpp for why that is the default).
+    // With imu_noise: bmi088 (the default) the BMI088's noise, as `sim world` writes it; with
+    // none the exact motion (SimulatedAvia::imuNoise in rig_description.hpp).
     // Either way plus the rig file's turn-on offsets (imu_gyro_bias_deg_s, imu_accel_bias_mg).
     Eigen::Vector3d gyro, accel;
     if (options_.imuNoise) {

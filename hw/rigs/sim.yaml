@@ -30,7 +30,7 @@ lidars:
       ip: 127.0.0.2            # the simulated device binds 127.0.0.2:65000
       init_seconds: 1
       time_sync: none          # none | ptp | gps | pps
-      imu_noise: none          # none | bmi088 (the README says why none, for now)
+      imu_noise: bmi088        # bmi088 (the data sheet's noise, as sim world writes it) | none (exact)
       # Its IMU's offsets at power-on, in its frame (a real BMI088: typically within ±1 °/s and
       # ±20 mg), added to every sample, in `sim world` and from the simulated Avia alike; none by
       # default. bench/lio_imu_bias.sh maps with them.

@@ -260,15 +260,20 @@ TEST(RigDescription, LivoxSettingsAreChecked) {
               std::string::npos);
 }
 
-TEST(RigDescription, TheSimulatedAviasImuIsExactUnlessTheBmi088NoiseIsAskedFor) {
-    const auto exact = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+TEST(RigDescription, TheSimulatedAviasImuHasTheBmi088NoiseUnlessAnExactOneIsAskedFor) {
+    const auto rig = loadRigDescription(LIVGM_SOURCE_DIR "/hw/rigs/sim.yaml");
+    ASSERT_TRUE(rig.isOk()) << rig.status().message();
+    EXPECT_EQ(rig.value().lidars.front().livox.simulator.imuNoise, "bmi088");
+    std::string yaml = kMinimalRig;
+    yaml += "lidars:\n  - name: avia\n    driver: livox\n    simulator: {ip: 127.0.0.2}\n";
+    const auto unsaid = parseRigDescription(yaml, "rig.yaml");
+    ASSERT_TRUE(unsaid.isOk()) << unsaid.status().message();
+    EXPECT_EQ(unsaid.value().lidars.front().livox.simulator.imuNoise, "bmi088");
+    yaml = kMinimalRig;
+    yaml += "lidars:\n  - name: avia\n    driver: livox\n    simulator: {imu_noise: none}\n";
+    const auto exact = parseRigDescription(yaml, "rig.yaml");
     ASSERT_TRUE(exact.isOk()) << exact.status().message();
     EXPECT_EQ(exact.value().lidars.front().livox.simulator.imuNoise, "none");
-    std::string yaml = kMinimalRig;
-    yaml += "lidars:\n  - name: avia\n    driver: livox\n    simulator: {imu_noise: bmi088}\n";
-    const auto noisy = parseRigDescription(yaml, "rig.yaml");
-    ASSERT_TRUE(noisy.isOk()) << noisy.status().message();
-    EXPECT_EQ(noisy.value().lidars.front().livox.simulator.imuNoise, "bmi088");
 }
 
 // A simulated IMU can be given the offsets a real one has at power-on, in the data sheets'

@@ -53,11 +53,11 @@ struct SimulatedAvia {
     double initSeconds = 2;         // how long it reports "initialising" before "normal"
     std::string timeSync = "none";  // the timestamps it sends: none | ptp | gps | pps
     SimulatedClock clock;           // of its timestamps with time_sync none
-    // Its built-in IMU: none (the exact motion) or bmi088 (the data sheet's white noise, as
-    // `sim world` writes it). none by default: with the noise, recordings of hw/rigs/sim.yaml
-    // mapped worse than the generated walk until the LIO's plane fit of 2026-12-24; since then
-    // they map as well (README), and the default can follow once more recordings say so.
-    std::string imuNoise = "none";
+    // Its built-in IMU: bmi088 (the data sheet's white noise, as `sim world` writes it: a real
+    // device's IMU is never exact) or none (the exact motion, to tell the IMU's noise from the
+    // rest). Recordings with the noise map as the generated walk does since the LIO's plane fit
+    // of 2026-12-24 (16 of them, README), so it is the default.
+    std::string imuNoise = "bmi088";
     ImuTurnOnBias imuBias;  // of its built-in IMU, with either noise setting
 };
 
