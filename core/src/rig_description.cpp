@@ -80,9 +80,10 @@ LivoxSettings readLivox(ConfigMap& map) {
         livox.simulator.initSeconds =
             sim->optionalNumber("init_seconds", 0, 60, livox.simulator.initSeconds);
         livox.simulator.timeSync =
-            sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, "none");
+            sim->optionalChoice("time_sync", {"none", "ptp", "gps", "pps"}, livox.simulator.timeSync);
         livox.simulator.clock = readSimulatedClock(*sim);
-        livox.simulator.imuNoise = sim->optionalChoice("imu_noise", {"none", "bmi088"}, "bmi088");
+        livox.simulator.imuNoise =
+            sim->optionalChoice("imu_noise", {"none", "bmi088"}, livox.simulator.imuNoise);
         livox.simulator.imuBias = readTurnOnBias(*sim, "imu_gyro_bias_deg_s", "imu_accel_bias_mg");
         if (!livox.simulator.clock.ideal() && livox.simulator.timeSync != "none") {
             sim->fail("clock", "a device synced by " + livox.simulator.timeSync +

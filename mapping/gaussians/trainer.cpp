@@ -215,7 +215,8 @@ TrainRun trainGaussians(GaussianCloud& cloud, const std::vector<Keyframe>& frame
                 backgroundGradient[c] = float(sum);
             }
         }
-        raster.backward({lossGradient.data(), nullptr, depthTerm ? depthGradient.data() : nullptr}, gradients, options.refinePoses ? &poseGradient : nullptr,
+        raster.backward({lossGradient.data(), nullptr, depthTerm ? depthGradient.data() : nullptr}, gradients,
+                        options.refinePoses ? &poseGradient : nullptr,
                         densifying && it <= densifyLast ? &screen : nullptr);
         // A value that is not finite would spread through Adam into every parameter it
         // touches: stop here, before any step, and say where it came from.

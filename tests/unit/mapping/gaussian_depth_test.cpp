@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The LiDAR's depth in training (lidar_depth.hpp, TrainOptions::depthWeight): a wall of one
-// colour looks the same at any depth, so the photometric loss leaves a wrongly placed start
-// where it is; the depth the LiDAR saw moves it back, and colour is learnt as well as without.
+// colour looks the same at any depth, so the photometric loss does not bring a wrongly placed
+// start back (it wanders, here nearer still); the depth the LiDAR saw does, and the colour is
+// learnt all the same.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -77,8 +78,9 @@ TEST(LidarDepth, MovesAWallToWhereTheLidarSawItWhichColourAloneCannot) {
     o.iterations = 200;
     o.densify.enabled = false;
     o.learnBackground = false;
-    o.positionLr = 1e-2,
-    o.positionLrFinal = 1e-3;  // the scene is 0.3 m across: 3DGS's rate is for rooms
+    // The cameras span 0.6 m: 3DGS's position rate, scaled by that extent, is for rooms.
+    o.positionLr = 1e-2;
+    o.positionLrFinal = 1e-3;
     GaussianCloud colourOnly = start, withDepth = start;
     const std::vector<Keyframe> training{w.frames[0], w.frames[2]};
     trainGaussians(colourOnly, training, pool, o);
@@ -92,8 +94,7 @@ TEST(LidarDepth, MovesAWallToWhereTheLidarSawItWhichColourAloneCannot) {
                  depthPsnr = framePsnr(withDepth, w.frames, pool)[1];
     std::printf(
         "held-out depth %.3f m at the start; %.3f m trained on colour alone, %.3f m with the "
-        "LiDAR's; "
-        "PSNR %.1f dB at the start, %.1f and %.1f dB after\n",
+        "LiDAR's; PSNR %.1f dB at the start, %.1f and %.1f dB after\n",
         before, colourDepth, lidarDepth, startPsnr, colourPsnr, depthPsnr);
     EXPECT_NEAR(before, kWallX - 0.1, 0.01);
     EXPECT_GT(std::abs(colourDepth - kWallX), 0.05);  // colour says nothing of where the wall is
